@@ -21,6 +21,7 @@ Usage
 #define fiberCore_Segment_H
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace fiberCore
 {

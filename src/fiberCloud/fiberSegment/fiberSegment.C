@@ -1,0 +1,56 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "fiberSegment.H"
+#include "Cloud.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(fiberSegment, 0);
+    defineTemplateTypeNameAndDebug(Cloud<fiberSegment>, 0);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::fiberSegment::fiberSegment
+(
+    const polyMesh& mesh,
+    const vector& centre,
+    const label celli,
+    const label fiberId,
+    const label segmentIndex,
+    const vector& direction,
+    const scalar length,
+    const scalar diameter
+)
+:
+    particle(mesh, centre, celli),
+    fiberId_(fiberId),
+    segmentIndex_(segmentIndex),
+    direction_(direction),
+    length_(length),
+    diameter_(diameter)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::fiberSegment::transformProperties(const tensor& T)
+{
+    particle::transformProperties(T);
+    direction_ = transform(T, direction_);
+}
+
+
+void Foam::fiberSegment::transformProperties(const vector& separation)
+{
+    particle::transformProperties(separation);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,171 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    fiberCore::FiberStepper
+
+Description
+    One time step of all fibers (MODEL.md "Time integration"): per fiber
+    sample the flow at the hydrodynamic model's points, assemble the chain
+    system (hydrodynamics + SegmentLoads + hinge bending), solve it, and
+    advance: p_i rotated by w_i dt (Rodrigues), x_1 moved by v_1 dt, hinges
+    rebuilt x_{i+1} = x_i + l_i p_i (no stretching).
+
+    Schemes (rates r = (v, w)):
+      - euler:             r_eff = r^n
+      - adamsBashforth2:   r_eff = 3/2 r^n - 1/2 r^{n-1}; the first step of
+                           a fiber (no history) is Euler.
+    Implicit bending (HingeBending::implicit): the hinge moments are taken
+    at t + dt, linearised in w (chain/ChainSystem.H).
+      - euler: one solve of (A - dt J) r = b_flow + b_bend.
+      - adamsBashforth2 (IMEX: AB2 for flow and contacts, backward Euler for
+        bending): solve A r_f = b_flow (stored as the history), extrapolate
+        r_x = 3/2 r_f^n - 1/2 r_f^{n-1}, solve
+        (A - dt J) dr = b_bend + dt J r_x, r_eff = r_x + dr. Two solves.
+    Explicit bending with AB2: the history is the full rate.
+
+    The rates used (r_eff) are written to FiberSet::v/w (friction uses
+    them); the AB2 history to vHist/wHist.
+
+Usage
+    BeadChain hydro;
+    StepperSettings set;            // AB2, implicit bending, block solver
+    FiberStepper stepper(hydro, set, fibers.maxSegments());
+    SolveStatus st = stepper.step(fibers, flow, t, dt, &loads);
+    if (!st.ok()) { stepper.failedFiber(); st.message(); }
+
+    \table
+        Property        | Description                     | Default
+        scheme          | euler or adamsBashforth2        | adamsBashforth2
+        bending.active  | hinge springs on                | true
+        bending.implicit| linearised into the solve       | true
+        solver          | block or banded                 | block
+        residualTol     | max constraint residual         | 1e-10
+    \endtable
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberCore_FiberStepper_H
+#define fiberCore_FiberStepper_H
+
+#include "state/FiberSet.H"
+#include "chain/ChainSystem.H"
+#include "chain/SegmentLoads.H"
+#include "bending/HingeBending.H"
+#include "flow/FlowField.H"
+
+namespace fiberCore
+{
+
+enum class TimeScheme
+{
+    euler,
+    adamsBashforth2
+};
+
+struct StepperSettings
+{
+    TimeScheme scheme = TimeScheme::adamsBashforth2;
+    HingeBending bending;
+    ChainSolver solver = ChainSolver::block;
+    double residualTol = 1e-10;
+};
+
+
+class FiberStepper
+{
+public:
+
+    //- Parts of the right-hand side a rate solve includes
+    struct Parts
+    {
+        //- Flow (hydrodynamic driving) and SegmentLoads
+        bool flow = true;
+
+        //- Explicit hinge moments at the current shape
+        bool bending = true;
+
+        //- Implicit bending coefficient dt (0: explicit)
+        double dtImplicit = 0;
+
+        //- Optional: add dt J w to the moments for these angular
+        //  velocities (local index), the IMEX correction
+        const Vector3* wExtrapolated = nullptr;
+    };
+
+    FiberStepper
+    (
+        const HydrodynamicModel& hydro,
+        const StepperSettings& settings,
+        int maxSegments = 64
+    );
+
+    const StepperSettings& settings() const
+    {
+        return settings_;
+    }
+
+    //- Solve the rates of fiber f at time t into v, w (local index,
+    //  N_f entries each); loads may be null
+    SolveStatus solveRates
+    (
+        const FiberSet& fibers,
+        int f,
+        const FlowField& flow,
+        double t,
+        const SegmentLoads* loads,
+        const Parts& parts,
+        Vector3* v,
+        Vector3* w
+    );
+
+    //- Advance every fiber by dt; flow sampled at t. Stops at the first
+    //  failed solve (failedFiber() says which)
+    SolveStatus step
+    (
+        FiberSet& fibers,
+        const FlowField& flow,
+        double t,
+        double dt,
+        const SegmentLoads* loads = nullptr
+    );
+
+    //- Fiber of the last failure (-1: none)
+    int failedFiber() const
+    {
+        return failedFiber_;
+    }
+
+    //- Largest constraint residual of the last step
+    double maxConstraintResidual() const
+    {
+        return maxResidual_;
+    }
+
+    //- The chain system (its last solution)
+    const ChainSystem& system() const
+    {
+        return sys_;
+    }
+
+private:
+
+    const HydrodynamicModel& hydro_;
+    StepperSettings settings_;
+    ChainSystem sys_;
+    int failedFiber_ = -1;
+    double maxResidual_ = 0;
+
+    // Workspace
+    SampleLayout layout_;
+    std::vector<Vector3> points_;
+    std::vector<FlowSample> samples_;
+    std::vector<Vector3> va_, wa_, vb_, wb_;
+
+    void reserve(int N);
+};
+
+} // End namespace fiberCore
+
+#endif
