@@ -36,7 +36,7 @@ set_target_properties(fiberCore PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FIBERFOAM_
 # ---- unit tests: one GoogleTest executable per tests/unit/<concern>/ --------
 enable_testing()
 include(GoogleTest)
-file(GLOB UNIT_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/tests/unit/*)
+file(GLOB UNIT_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/unit/*)
 foreach(dir ${UNIT_DIRS})
     if(IS_DIRECTORY ${dir})
         get_filename_component(concern ${dir} NAME)

@@ -1,0 +1,28 @@
+# Case tests and OpenFOAM-layer tests: shell scripts that source etc/bashrc
+# themselves and run real OpenFOAM programs. Each gets its own run directory.
+set(CASE_RUN_DIR ${CMAKE_BINARY_DIR}/cases)
+
+function(fiberfoam_case_test name script label)
+    add_test(NAME ${label}/${name}
+        COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${CASE_RUN_DIR}/${name})
+    set_tests_properties(${label}/${name} PROPERTIES LABELS ${label} TIMEOUT 600)
+endfunction()
+
+fiberfoam_case_test(fiberSegmentIO fiberSegmentIO/run.sh foam)
+fiberfoam_case_test(fibersInBox fibersInBox/run.sh case)
+
+# The project's shell scripts: shellcheck warnings fail (variables that come
+# from sourced OpenFOAM/fiberFoam files are exempt: SC2154, SC1090, SC1091)
+find_program(SHELLCHECK shellcheck)
+if(NOT SHELLCHECK)
+    set(SHELLCHECK shellcheck)  # the test then fails with "not found"
+endif()
+file(GLOB_RECURSE PROJECT_SCRIPTS CONFIGURE_DEPENDS
+    ${CMAKE_SOURCE_DIR}/tests/cases/*.sh ${CMAKE_SOURCE_DIR}/tutorials/*/Allrun
+    ${CMAKE_SOURCE_DIR}/tutorials/*/Allclean)
+add_test(NAME lint/shellcheck
+    COMMAND ${SHELLCHECK} -S warning -e SC2154,SC1090,SC1091
+        ${CMAKE_SOURCE_DIR}/Allwmake ${CMAKE_SOURCE_DIR}/Alltest ${CMAKE_SOURCE_DIR}/Allrun
+        ${CMAKE_SOURCE_DIR}/Allwclean ${CMAKE_SOURCE_DIR}/Allbench ${CMAKE_SOURCE_DIR}/.ci/run
+        ${CMAKE_SOURCE_DIR}/bin/fiberFoam-setup ${PROJECT_SCRIPTS})
+set_tests_properties(lint/shellcheck PROPERTIES LABELS lint)
