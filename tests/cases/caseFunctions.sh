@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # fiberFoam case tests: shared functions. Source from a test's run.sh:
 #   . "$(dirname "$0")/../caseFunctions.sh" "$1"
 # Sets up the environment, makes a fresh run directory $runDir and cd's there.
@@ -38,7 +39,8 @@ runStep()
         shift 2
     fi
     local app="$1"
-    local log="log.$(basename "$app")$suffix"
+    local log
+    log="log.$(basename "$app")$suffix"
     "$@" >"$log" 2>&1 || { tail -30 "$log" 1>&2; fail "$* failed (log: $runDir/$log)"; }
 }
 

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "chain/ChainSystem.H"
+#include "bending/HingeBending.H"
 #include <lapacke.h>
 #include <algorithm>
 #include <cmath>
@@ -112,9 +113,8 @@ SolveStatus ChainSystem::solve(int N, double eta, double a)
         cs_[i] = i > 0 ? c[i]/(eta*a*a*a) : 0;
         if (i > 0)
         {
-            const double cp = p[i].dot(p[i - 1]);
-            Ja_[i] = p[i]*p[i - 1].transpose() - cp*Matrix3::Identity();
-            Jb_[i] = cp*Matrix3::Identity() - p[i - 1]*p[i].transpose();
+            Ja_[i] = -bendingProjector(p[i - 1], p[i]);
+            Jb_[i] = -Ja_[i];
         }
     }
 

@@ -122,10 +122,8 @@ SolveStatus FiberStepper::solveRates
             if (parts.wExtrapolated && sys_.c[i] != 0)
             {
                 const Vector3* wx = parts.wExtrapolated;
-                const double cp = pi.dot(pm);
-                const Matrix3 Ja = pi*pm.transpose() - cp*Matrix3::Identity();
-                const Matrix3 Jb = cp*Matrix3::Identity() - pm*pi.transpose();
-                sys_.M[i] += sys_.c[i]*(Ja*wx[i] + Jb*wx[i - 1]);
+                sys_.M[i] -= sys_.c[i]
+                    *(bendingProjector(pm, pi)*(wx[i] - wx[i - 1]));
             }
         }
     }
