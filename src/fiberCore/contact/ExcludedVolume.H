@@ -1,0 +1,80 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    fiberCore::ExcludedVolume
+
+Description
+    The repulsive excluded-volume force magnitude (MODEL.md "Contacts"),
+    shifted to zero at the cut-off so that it has no jump:
+
+        F(h) = A_ev [exp(-B_ev h) - exp(-B_ev hCut)]   for h < hCut
+        F(h) = 0                                       for h >= hCut
+
+    with the gap ratio h = (|G| - a_A - a_B)/a: h = |G|/a - 2 for two fibers,
+    h = |G|/a - 1 against a wall face or a wall edge (radius 0). F is finite
+    for every h >= -2 (full overlap, |G| = 0: A_ev (e^{2 B_ev} - ...)).
+
+    Overlap under a load F (the steady state of a constant push F against
+    the repulsion): delta = -a h = (a/B_ev) ln(F/A_ev + exp(-B_ev hCut)),
+    i.e. MODEL.md's (a/B_ev) ln(F/A_ev) corrected for the shift.
+
+    Defaults (docs/core-contact.md derives them):
+        A_ev = eta gdotRef l^2  (Schmid et al. scale; reference shear rate,
+                                 never the local one)
+        B_ev = 10               (decay length a/10)
+        hCut = ln(1e3)/B_ev     (force dropped to 1e-3 A_ev; 0.69 for B = 10)
+
+Usage
+    ExcludedVolume ev = ExcludedVolume::defaults(eta, gdotRef, l);
+    double F = ev.force(G.norm()/a - 2.0);
+
+    \table
+        Property | Description                          | Required | Default
+        Aev      | force scale [N]                      | no  | eta gdotRef l^2
+        Bev      | steepness [-]                        | no  | 10
+        hCut     | cut-off gap ratio (|G|/a - 2) [-]    | no  | ln(1e3)/Bev
+    \endtable
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberCore_ExcludedVolume_H
+#define fiberCore_ExcludedVolume_H
+
+namespace fiberCore
+{
+
+struct ExcludedVolume
+{
+    //- Force scale A_ev [N]
+    double Aev;
+
+    //- Steepness B_ev [-]
+    double Bev;
+
+    //- Cut-off gap ratio hCut [-]: no force for h >= hCut
+    double hCut;
+
+    //- Shifted force magnitude at gap ratio h (>= 0; finite for h >= -2)
+    double force(double h) const;
+
+    //- Overlap delta = -a h at which the force equals F (F >= 0)
+    double overlapUnderLoad(double F, double a) const;
+
+    //- Axis-axis cut-off distance for two capsules of radii aA, aB, with
+    //  the gap ratio measured in units of a
+    double cutoffDistance(double aA, double aB, double a) const
+    {
+        return aA + aB + hCut*a;
+    }
+
+    //- The documented defaults from the viscosity eta [Pa s], a reference
+    //  shear rate gdotRef [1/s] (e.g. wall velocity/gap, flow rate/area^1.5)
+    //  and the segment length l [m]
+    static ExcludedVolume defaults(double eta, double gdotRef, double l);
+};
+
+} // End namespace fiberCore
+
+#endif

@@ -1,0 +1,137 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "contact/PairContact.H"
+#include "geometry/ClosestPoints.H"
+
+#include <algorithm>
+#include <cmath>
+
+fiberCore::ContactParameters fiberCore::ContactParameters::defaults
+(
+    double eta,
+    double gdotRef,
+    double l
+)
+{
+    ContactParameters par;
+    par.ev = ExcludedVolume::defaults(eta, gdotRef, l);
+    par.mu = 0.0;
+    par.epsV = 0.1*gdotRef*l;
+    return par;
+}
+
+
+fiberCore::Vector3 fiberCore::anyNormal(const Vector3& p)
+{
+    // Cross with the coordinate axis least aligned with p
+    int k = 0;
+    const Vector3 q = p.cwiseAbs();
+    if (q[1] < q[k]) k = 1;
+    if (q[2] < q[k]) k = 2;
+    Vector3 e = Vector3::Zero();
+    e[k] = 1.0;
+    const Vector3 m = p.cross(e);
+    const double nm = m.norm();
+    return (nm > 0.0) ? Vector3(m/nm) : Vector3(1.0, 0.0, 0.0);
+}
+
+
+fiberCore::PairContact fiberCore::pairContact
+(
+    const Segment& A,
+    const Segment& B,
+    const Vector3& vA,
+    const Vector3& wA,
+    const Vector3& vB,
+    const Vector3& wB,
+    const ContactParameters& par
+)
+{
+    PairContact pc;
+    const double a = std::max(A.a, B.a);
+    const ClosestPoints cp = closestPoints(A, B);
+    const double dist = cp.G.norm();
+    const double h = (dist - A.a - B.a)/a;
+    if (!(h < par.ev.hCut))
+    {
+        return pc;
+    }
+
+    pc.active = true;
+    pc.sA = cp.sA;
+    pc.sB = cp.sB;
+
+    // Normal: G/|G|, or at full overlap a direction normal to both axes
+    if (dist > 1e-12*a)
+    {
+        pc.n = cp.G/dist;
+    }
+    else
+    {
+        const Vector3 c = A.p.cross(B.p);
+        const double nc = c.norm();
+        pc.n = (nc > 1e-6) ? Vector3(c/nc) : anyNormal(A.p);
+    }
+
+    // Common force point: middle of the two surface points
+    const Vector3 xA = A.at(cp.sA);
+    pc.point = xA + (A.a + 0.5*(dist - A.a - B.a))*pc.n;
+
+    pc.fN = par.ev.force(h);
+    pc.force = pc.fN*pc.n;
+
+    if (par.mu > 0.0)
+    {
+        const Vector3 dv =
+            (vA + wA.cross(pc.point - A.x0))
+          - (vB + wB.cross(pc.point - B.x0));
+        const Vector3 dvt = dv - dv.dot(pc.n)*pc.n;
+        const double den = std::sqrt(dvt.squaredNorm() + par.epsV*par.epsV);
+        if (den > 0.0)
+        {
+            // Friction on A is -mu fN dvt/den; B gets the opposite
+            pc.force += (par.mu*pc.fN/den)*dvt;
+        }
+    }
+    return pc;
+}
+
+
+int fiberCore::addContactLoads
+(
+    const std::vector<Segment>& segments,
+    const std::vector<Vector3>& v,
+    const std::vector<Vector3>& w,
+    const std::vector<NeighbourPair>& pairs,
+    const ContactParameters& par,
+    SegmentLoads& loads
+)
+{
+    const bool moving = !v.empty() && !w.empty();
+    const Vector3 zero = Vector3::Zero();
+    int nActive = 0;
+    for (const NeighbourPair& pr : pairs)
+    {
+        const Segment& A = segments[pr.i];
+        Segment B = segments[pr.j];
+        B.x0 += pr.shift;
+        const PairContact pc = pairContact
+        (
+            A, B,
+            moving ? v[pr.i] : zero, moving ? w[pr.i] : zero,
+            moving ? v[pr.j] : zero, moving ? w[pr.j] : zero,
+            par
+        );
+        if (pc.active)
+        {
+            ++nActive;
+            // Arms about each start hinge; B's arm uses its shifted hinge
+            loads.add(pr.i, pc.point - A.x0, -pc.force);
+            loads.add(pr.j, pc.point - B.x0, pc.force);
+        }
+    }
+    return nActive;
+}

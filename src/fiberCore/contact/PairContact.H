@@ -1,0 +1,132 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    fiberCore::PairContact
+
+Description
+    Contact of two capsules (MODEL.md "Contacts" and "Coulomb friction"):
+    excluded-volume force plus explicit, regularised Coulomb friction.
+
+    - n = G/|G| from A to B (G from closestPoints). At full overlap
+      (|G| < 1e-12 a) n is pA x pB, or any normal of pA when parallel.
+    - Gap ratio h = (|G| - aA - aB)/a with a = max(aA, aB): |G|/a - 2 for
+      two fibers, |G|/a - 1 for a fiber against a wall edge (radius 0).
+    - Normal force F^ev(h) n on B, -F^ev(h) n on A.
+    - Friction on A: F^f_A = -mu F^ev dv_t / sqrt(|dv_t|^2 + epsV^2),
+      dv_t = (I - n n)(v_A(xc) - v_B(xc)), v(x) = v + w x (x - x0) with the
+      velocities of the last solve (explicit); -F^f_A on B. The
+      regularisation makes it smooth and zero at dv_t = 0 and within
+      (epsV/|dv_t|)^2/2 of Coulomb for |dv_t| >> epsV.
+    - All forces act at ONE point xc, the middle of the two surface points
+      xA + aA n and xB - aB n (the midpoint of xA, xB for equal radii). The
+      normal force has the same moment as at the axis points (same line of
+      action); friction at a common point conserves angular momentum
+      (forces and moments about any point cancel).
+
+    Defaults: mu = 0 (friction off), epsV = 0.1 gdotRef l (a tenth of the
+    typical sliding velocity gdotRef l of two segments in shear: there the
+    friction is within 0.5 % of Coulomb). Explicit friction is a fixed-point
+    iteration over steps; near sticking it is free of chatter only while
+    mu F^ev < zeta epsV (zeta: segment drag coefficient), see
+    docs/core-contact.md.
+
+Usage
+    ContactParameters par = ContactParameters::defaults(eta, gdotRef, l);
+    par.mu = 0.3;
+    addContactLoads(segments, v, w, pairs, par, loads);
+
+    \table
+        Property | Description                      | Required | Default
+        mu       | Coulomb friction coefficient [-] | no       | 0
+        epsV     | friction regularisation [m/s]    | no       | 0.1 gdotRef l
+    \endtable
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberCore_PairContact_H
+#define fiberCore_PairContact_H
+
+#include "contact/ExcludedVolume.H"
+#include "chain/SegmentLoads.H"
+#include "neighbour/NeighbourPair.H"
+
+#include <vector>
+
+namespace fiberCore
+{
+
+struct ContactParameters
+{
+    //- Excluded-volume force law
+    ExcludedVolume ev;
+
+    //- Coulomb friction coefficient [-]
+    double mu = 0.0;
+
+    //- Friction regularisation velocity [m/s] (> 0)
+    double epsV = 0.0;
+
+    //- The documented defaults (see ExcludedVolume::defaults)
+    static ContactParameters defaults(double eta, double gdotRef, double l);
+};
+
+
+struct PairContact
+{
+    //- False beyond the cut-off (then nothing else is set)
+    bool active = false;
+
+    //- Closest-point arc lengths on A and B
+    double sA = 0.0;
+    double sB = 0.0;
+
+    //- Unit normal from A to B
+    Vector3 n = Vector3::Zero();
+
+    //- Point where the forces act [m]
+    Vector3 point = Vector3::Zero();
+
+    //- Excluded-volume force magnitude [N]
+    double fN = 0.0;
+
+    //- Total force on B (normal + friction) [N]; A receives -force
+    Vector3 force = Vector3::Zero();
+};
+
+
+//- Unit vector normal to p (deterministic)
+Vector3 anyNormal(const Vector3& p);
+
+//- Contact of A and B (B already shifted to its periodic image), with the
+//  start-hinge and angular velocities of both
+PairContact pairContact
+(
+    const Segment& A,
+    const Segment& B,
+    const Vector3& vA,
+    const Vector3& wA,
+    const Vector3& vB,
+    const Vector3& wB,
+    const ContactParameters& par
+);
+
+//- Add the contact forces of the listed pairs to loads (force, and moment
+//  about each segment's start hinge). v and w are per-segment start-hinge
+//  and angular velocities of the last solve; empty means at rest (no
+//  friction). Pairs beyond the cut-off add nothing. Returns the number of
+//  active contacts.
+int addContactLoads
+(
+    const std::vector<Segment>& segments,
+    const std::vector<Vector3>& v,
+    const std::vector<Vector3>& w,
+    const std::vector<NeighbourPair>& pairs,
+    const ContactParameters& par,
+    SegmentLoads& loads
+);
+
+} // End namespace fiberCore
+
+#endif
