@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 namespace fiberCore
 {
@@ -65,7 +66,11 @@ void ChainSystem::reserve(int n)
 SolveStatus ChainSystem::solve(int N, double eta, double a)
 {
     SolveStatus st;
-    reserve(N);
+    if (N < 1 || N > capacity_)
+    {
+        // The inputs were filled for capacity() entries: a larger N is a bug
+        throw std::length_error("ChainSystem::solve: N outside 1..capacity()");
+    }
 
     // Reference velocity: largest load over the resistance scale
     double fMax = 0;

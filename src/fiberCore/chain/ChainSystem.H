@@ -55,20 +55,23 @@ Usage
 namespace fiberCore
 {
 
+//- O(N) block elimination (default) or LAPACK dgbsv
 enum class ChainSolver
 {
     block,
     banded
 };
 
+//- Outcome of a solve
 enum class SolveCode
 {
     ok,
-    nonFinite,      //- input or solution has inf/nan
-    singular,       //- a pivot/block was singular
-    residual        //- constraint residual above tolerance
+    nonFinite,      // input (or eta <= 0) or solution has inf/nan
+    singular,       // a pivot/block was singular
+    residual        // constraint residual above tolerance
 };
 
+//- Outcome and residuals of a solve (SI Uref)
 struct SolveStatus
 {
     SolveCode code = SolveCode::ok;
@@ -144,7 +147,8 @@ public:
     //- Tolerance on the non-dimensional constraint residual
     double residualTol = 1e-10;
 
-    //- Solve the first N segments' system; etaRef [Pa s], a = d/2 [m]
+    //- Solve the first N segments' system; etaRef [Pa s], a = d/2 [m].
+    //  N must be 1..capacity() (std::length_error otherwise)
     SolveStatus solve(int N, double etaRef, double a);
 
 private:

@@ -10,8 +10,9 @@ Description
     itself (each hinge bent by 1e-7 rad in a plane, rate of every angle).
     Its eigenvalues are real and negative; with the fastest decay rate
     lambdaMax, explicit Euler is stable for dt < 2/lambdaMax and AB2 for
-    dt < 1/lambdaMax. Written as dt_crit = C eta l^4/(E d^4), C depends only
-    on the model, N and l/d (table in docs/core-chain.md).
+    dt < 1/lambdaMax. Written as
+    dt_crit = C eta l^4/(E d^4), C depends only on the model, N and l/d
+    (table in docs/core-chain.md).
 
 Usage
     double rate = bendingMaxRate(hydro, N, l, d, E, eta);

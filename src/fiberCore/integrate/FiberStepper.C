@@ -6,6 +6,7 @@
 #include "integrate/FiberStepper.H"
 #include "integrate/Rotation.H"
 #include <algorithm>
+#include <stdexcept>
 
 namespace fiberCore
 {
@@ -32,27 +33,23 @@ void FiberStepper::reserve(int N)
     if (int(va_.size()) < N)
     {
         va_.resize(N); wa_.resize(N); vb_.resize(N); wb_.resize(N);
+        fF_.resize(N); fT_.resize(N);
     }
 }
 
 
-SolveStatus FiberStepper::solveRates
+void FiberStepper::assemble
 (
     const FiberSet& fibers,
     int f,
     const FlowField& flow,
-    double t,
-    const SegmentLoads* loads,
-    const Parts& parts,
-    Vector3* v,
-    Vector3* w
+    double t
 )
 {
     const int N = fibers.nSegments(f);
     const int k0 = fibers.segBegin(f);
     const int h0 = fibers.hingeBegin(f);
-    const FiberMaterial& mat = fibers.material[f];
-    const double d = mat.d;
+    const double d = fibers.material[f].d;
     const double L = fibers.contourLength(f);
     reserve(N);
 
@@ -69,14 +66,13 @@ SolveStatus FiberStepper::solveRates
         }
     }
     flow.sample(points_.data(), ns, t, samples_.data());
-    double etaRef = 0;
+    etaRef_ = 0;
     for (int q = 0; q < ns; ++q)
     {
-        etaRef += samples_[q].eta;
+        etaRef_ += samples_[q].eta;
     }
-    etaRef /= ns;
+    etaRef_ /= ns;
 
-    // Segment terms
     for (int i = 0; i < N; ++i)
     {
         const int q0 = layout_.begin[i];
@@ -85,11 +81,30 @@ SolveStatus FiberStepper::solveRates
         hydro_.resistance(fibers.p[k0 + i], fibers.l[k0 + i], L, d,
             &layout_.s[q0], &layout_.weight[q0], layout_.begin[i + 1] - q0,
             &samples_[q0], sys_.R[i]);
-        if (!parts.flow)
-        {
-            sys_.R[i].fF.setZero();
-            sys_.R[i].fT.setZero();
-        }
+        fF_[i] = sys_.R[i].fF;
+        fT_[i] = sys_.R[i].fT;
+    }
+}
+
+
+SolveStatus FiberStepper::solveAssembled
+(
+    const FiberSet& fibers,
+    int f,
+    const SegmentLoads* loads,
+    const Parts& parts,
+    Vector3* v,
+    Vector3* w
+)
+{
+    const int N = fibers.nSegments(f);
+    const int k0 = fibers.segBegin(f);
+    const FiberMaterial& mat = fibers.material[f];
+
+    for (int i = 0; i < N; ++i)
+    {
+        sys_.R[i].fF = parts.flow ? fF_[i] : Vector3::Zero();
+        sys_.R[i].fT = parts.flow ? fT_[i] : Vector3::Zero();
         if (parts.flow && loads)
         {
             sys_.Fc[i] = loads->force[k0 + i];
@@ -128,13 +143,30 @@ SolveStatus FiberStepper::solveRates
         }
     }
 
-    const SolveStatus st = sys_.solve(N, etaRef, 0.5*d);
+    const SolveStatus st = sys_.solve(N, etaRef_, 0.5*mat.d);
     for (int i = 0; i < N; ++i)
     {
         v[i] = sys_.v[i];
         w[i] = sys_.w[i];
     }
     return st;
+}
+
+
+SolveStatus FiberStepper::solveRates
+(
+    const FiberSet& fibers,
+    int f,
+    const FlowField& flow,
+    double t,
+    const SegmentLoads* loads,
+    const Parts& parts,
+    Vector3* v,
+    Vector3* w
+)
+{
+    assemble(fibers, f, flow, t);
+    return solveAssembled(fibers, f, loads, parts, v, w);
 }
 
 
@@ -148,96 +180,130 @@ SolveStatus FiberStepper::step
 )
 {
     failedFiber_ = -1;
-    maxResidual_ = 0;
+    double maxRes = 0;
     SolveStatus last;
-    const bool ab2 = settings_.scheme == TimeScheme::adamsBashforth2;
-    const bool bend = settings_.bending.active;
-    const bool implicit = bend && settings_.bending.implicit;
-
     for (int f = 0; f < fibers.nFibers(); ++f)
     {
-        const int N = fibers.nSegments(f);
-        const int k0 = fibers.segBegin(f);
-        const bool hist = ab2 && fibers.hasHistory[f];
-        reserve(N);
-        Vector3* v = &fibers.v[k0];
-        Vector3* w = &fibers.w[k0];
-        Vector3* vh = &fibers.vHist[k0];
-        Vector3* wh = &fibers.wHist[k0];
-
-        Parts parts;
-        SolveStatus st;
-        if (!ab2 || !implicit)
-        {
-            // One solve with everything in (Euler explicit/implicit, AB2
-            // explicit); the AB2 history is the full rate
-            parts.dtImplicit = implicit ? dt : 0;
-            st = solveRates(fibers, f, flow, t, loads, parts, va_.data(),
-                wa_.data());
-            for (int i = 0; i < N; ++i)
-            {
-                v[i] = hist ? Vector3(1.5*va_[i] - 0.5*vh[i]) : va_[i];
-                w[i] = hist ? Vector3(1.5*wa_[i] - 0.5*wh[i]) : wa_[i];
-            }
-            if (ab2)
-            {
-                std::copy(va_.begin(), va_.begin() + N, vh);
-                std::copy(wa_.begin(), wa_.begin() + N, wh);
-            }
-        }
-        else
-        {
-            // IMEX: AB2 on flow + loads, backward Euler on bending
-            parts.bending = false;
-            st = solveRates(fibers, f, flow, t, loads, parts, va_.data(),
-                wa_.data());
-            if (st.ok())
-            {
-                for (int i = 0; i < N; ++i)
-                {
-                    vb_[i] = hist ? Vector3(1.5*va_[i] - 0.5*vh[i]) : va_[i];
-                    wb_[i] = hist ? Vector3(1.5*wa_[i] - 0.5*wh[i]) : wa_[i];
-                }
-                Parts pb;
-                pb.flow = false;
-                pb.dtImplicit = dt;
-                pb.wExtrapolated = wb_.data();
-                const SolveStatus st2 = solveRates(fibers, f, flow, t,
-                    nullptr, pb, v, w);
-                maxResidual_ = std::max(maxResidual_, st.constraintResidual);
-                st = st2;
-                for (int i = 0; i < N; ++i)
-                {
-                    v[i] += vb_[i];
-                    w[i] += wb_[i];
-                }
-                std::copy(va_.begin(), va_.begin() + N, vh);
-                std::copy(wa_.begin(), wa_.begin() + N, wh);
-            }
-        }
-        maxResidual_ = std::max(maxResidual_, st.constraintResidual);
-        if (!st.ok())
+        last = stepFiber(fibers, f, flow, t, dt, loads);
+        maxRes = std::max(maxRes, last.constraintResidual);
+        if (!last.ok())
         {
             failedFiber_ = f;
+            break;
+        }
+    }
+    maxResidual_ = maxRes;
+    last.constraintResidual = maxRes;
+    return last;
+}
+
+
+SolveStatus FiberStepper::stepFiber
+(
+    FiberSet& fibers,
+    int f,
+    const FlowField& flow,
+    double t,
+    double dt,
+    const SegmentLoads* loads
+)
+{
+    if (loads && (int(loads->force.size()) < fibers.nSegments()
+        || int(loads->torque.size()) < fibers.nSegments()))
+    {
+        throw std::invalid_argument("FiberStepper::step: SegmentLoads not "
+            "sized for all segments (call reset(nSegments()))");
+    }
+    const TimeScheme scheme = settings_.scheme;
+    const bool multistep = scheme != TimeScheme::euler;
+    const bool implicit = settings_.bending.active && settings_.bending.implicit;
+
+    const int N = fibers.nSegments(f);
+    const int k0 = fibers.segBegin(f);
+    const bool hist = multistep && fibers.hasHistory[f];
+    reserve(N);
+    Vector3* v = &fibers.v[k0];
+    Vector3* w = &fibers.w[k0];
+    Vector3* vh = &fibers.vHist[k0];
+    Vector3* wh = &fibers.wHist[k0];
+
+    // r_eff = beta0 r^n + beta1 r^{n-1}; without history: Euler
+    const double beta0 = hist ? 1.5 : 1.0;
+    const double beta1 = hist ? -0.5 : 0.0;
+
+    Parts parts;
+    SolveStatus st;
+    double maxRes = 0;
+    if (!implicit || scheme == TimeScheme::euler)
+    {
+        // One solve with everything in: Euler (explicit or implicit
+        // bending) or AB2 with explicit bending (history: full rate)
+        parts.dtImplicit = implicit ? dt : 0;
+        st = solveRates(fibers, f, flow, t, loads, parts, va_.data(),
+            wa_.data());
+        maxRes = st.constraintResidual;
+        if (!st.ok())
+        {
             return st;
         }
-        last = st;
-        if (ab2)
-        {
-            fibers.hasHistory[f] = 1;
-        }
-
-        // Advance: rotate directions, move the first hinge, rebuild
-        const int h0 = fibers.hingeBegin(f);
-        fibers.x[h0] += dt*v[0];
         for (int i = 0; i < N; ++i)
         {
-            fibers.p[k0 + i] = rotate(fibers.p[k0 + i], dt*w[i]);
+            v[i] = beta0*va_[i] + beta1*vh[i];
+            w[i] = beta0*wa_[i] + beta1*wh[i];
         }
-        fibers.rebuildHinges(f);
     }
-    last.constraintResidual = maxResidual_;
-    return last;
+    else
+    {
+        // IMEX: AB2 on flow + loads, backward Euler on bending, one more
+        // solve with the same resistance matrix
+        parts.bending = false;
+        st = solveRates(fibers, f, flow, t, loads, parts, va_.data(),
+            wa_.data());
+        maxRes = st.constraintResidual;
+        if (!st.ok())
+        {
+            return st;
+        }
+        for (int i = 0; i < N; ++i)
+        {
+            vb_[i] = beta0*va_[i] + beta1*vh[i];
+            wb_[i] = beta0*wa_[i] + beta1*wh[i];
+        }
+        Parts pb;
+        pb.flow = false;
+        pb.dtImplicit = dt;
+        pb.wExtrapolated = wb_.data();
+        // (A - dt J) dr = b_bend + dt J r_x
+        st = solveAssembled(fibers, f, nullptr, pb, v, w);
+        maxRes = std::max(maxRes, st.constraintResidual);
+        if (!st.ok())
+        {
+            st.constraintResidual = maxRes;
+            return st;
+        }
+        for (int i = 0; i < N; ++i)
+        {
+            v[i] += vb_[i];
+            w[i] += wb_[i];
+        }
+    }
+    st.constraintResidual = maxRes;
+    if (multistep)
+    {
+        std::copy(va_.begin(), va_.begin() + N, vh);
+        std::copy(wa_.begin(), wa_.begin() + N, wh);
+        fibers.hasHistory[f] = 1;
+    }
+
+    // Advance: rotate directions, move the first hinge, rebuild
+    const int h0 = fibers.hingeBegin(f);
+    fibers.x[h0] += dt*v[0];
+    for (int i = 0; i < N; ++i)
+    {
+        fibers.p[k0 + i] = rotate(fibers.p[k0 + i], dt*w[i]);
+    }
+    fibers.rebuildHinges(f);
+    return st;
 }
 
 } // End namespace fiberCore

@@ -12,18 +12,22 @@ Description
     advance: p_i rotated by w_i dt (Rodrigues), x_1 moved by v_1 dt, hinges
     rebuilt x_{i+1} = x_i + l_i p_i (no stretching).
 
-    Schemes (rates r = (v, w)):
-      - euler:             r_eff = r^n
-      - adamsBashforth2:   r_eff = 3/2 r^n - 1/2 r^{n-1}; the first step of
-                           a fiber (no history) is Euler.
+    Schemes (rates r = (v, w); without history, i.e. on a fiber's first
+    step or after a split, AB2 takes an Euler step):
+      - euler:            r_eff = r^n
+      - adamsBashforth2:  r_eff = 3/2 r^n - 1/2 r^{n-1}
     Implicit bending (HingeBending::implicit): the hinge moments are taken
     at t + dt, linearised in w (chain/ChainSystem.H).
       - euler: one solve of (A - dt J) r = b_flow + b_bend.
-      - adamsBashforth2 (IMEX: AB2 for flow and contacts, backward Euler for
-        bending): solve A r_f = b_flow (stored as the history), extrapolate
-        r_x = 3/2 r_f^n - 1/2 r_f^{n-1}, solve
-        (A - dt J) dr = b_bend + dt J r_x, r_eff = r_x + dr. Two solves.
-    Explicit bending with AB2: the history is the full rate.
+      - adamsBashforth2 (IMEX): solve A r_f = b_flow + loads (kept as the
+        history), extrapolate r_x = 3/2 r_f^n - 1/2 r_f^{n-1}, then solve
+        (A - dt J) dr = b_bend + dt J r_x, r_eff = r_x + dr. Two solves,
+        one flow sampling and assembly. Backward Euler on bending: second
+        order for the flow-driven motion of stiff fibers, FIRST order in
+        the bending dynamics of flexible ones (docs/core-chain.md).
+    Explicit bending with AB2: the history is the full rate (second order).
+    Explicit limits: Euler dt < 2/lambdaMax, AB2 1/lambdaMax
+    (integrate/BendingStability.H).
 
     The rates used (r_eff) are written to FiberSet::v/w (friction uses
     them); the AB2 history to vHist/wHist.
@@ -58,17 +62,26 @@ Usage
 namespace fiberCore
 {
 
+//- Time-integration scheme
 enum class TimeScheme
 {
     euler,
     adamsBashforth2
 };
 
+//- Everything the stepper needs besides the hydrodynamic model
 struct StepperSettings
 {
+    //- Scheme for the rates
     TimeScheme scheme = TimeScheme::adamsBashforth2;
+
+    //- Hinge springs on/off, explicit/implicit
     HingeBending bending;
+
+    //- Chain-system solver
     ChainSolver solver = ChainSolver::block;
+
+    //- Largest accepted non-dimensional constraint residual
     double residualTol = 1e-10;
 };
 
@@ -131,13 +144,28 @@ public:
         const SegmentLoads* loads = nullptr
     );
 
+    //- Advance fiber f only (the same as one iteration of step(); for a
+    //  caller that must prepare the flow per fiber). On failure the
+    //  fiber's hinges and directions are left unchanged (its v, w may not)
+    //  and the status says why; constraintResidual is
+    //  the largest of the step's solves
+    SolveStatus stepFiber
+    (
+        FiberSet& fibers,
+        int f,
+        const FlowField& flow,
+        double t,
+        double dt,
+        const SegmentLoads* loads = nullptr
+    );
+
     //- Fiber of the last failure (-1: none)
     int failedFiber() const
     {
         return failedFiber_;
     }
 
-    //- Largest constraint residual of the last step
+    //- Largest constraint residual of the last step()
     double maxConstraintResidual() const
     {
         return maxResidual_;
@@ -163,7 +191,19 @@ private:
     std::vector<FlowSample> samples_;
     std::vector<Vector3> va_, wa_, vb_, wb_;
 
+    //- Flow part of the resistance of the assembled fiber
+    std::vector<Vector3> fF_, fT_;
+    double etaRef_ = 1;
+
     void reserve(int N);
+
+    //- Sample the flow and fill sys_ with fiber f's resistances
+    void assemble(const FiberSet& fibers, int f, const FlowField& flow,
+        double t);
+
+    //- Right-hand side (parts) and solve, on the assembled fiber
+    SolveStatus solveAssembled(const FiberSet& fibers, int f,
+        const SegmentLoads* loads, const Parts& parts, Vector3* v, Vector3* w);
 };
 
 } // End namespace fiberCore

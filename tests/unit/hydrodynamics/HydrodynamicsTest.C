@@ -1,0 +1,192 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    Hydrodynamic models (MODEL.md "beadChain", "slenderBody"): the
+    resistance matrices reproduce the defining sums/integrals for arbitrary
+    (v, w) and flow; bead layout rule; slender-body calibration. Exact
+    algebra: tolerance 1e-12 relative.
+
+\*---------------------------------------------------------------------------*/
+
+#include "hydrodynamics/BeadChain.H"
+#include "hydrodynamics/SlenderBody.H"
+#include "flow/AnalyticFlows.H"
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+#include <random>
+
+using namespace fiberCore;
+
+namespace
+{
+    void applyR(const SegmentResistance& R, const Vector3& v, const Vector3& w,
+        Vector3& F, Vector3& T)
+    {
+        F = R.fF - R.Rvv*v - R.Rvw*w;
+        T = R.fT - R.Rwv*v - R.Rww*w;
+    }
+
+    std::vector<FlowSample> samplesFor(const Vector3& x0, const Vector3& p,
+        const double* s, int n, std::mt19937& rng)
+    {
+        // Non-uniform flow and viscosity per sample (arbitrary values)
+        std::uniform_real_distribution<double> U(-1, 1);
+        std::vector<FlowSample> fs(n);
+        for (int j = 0; j < n; ++j)
+        {
+            fs[j].u = Vector3(U(rng), U(rng), U(rng)) + (x0 + s[j]*p);
+            fs[j].Omega = Vector3(U(rng), U(rng), U(rng));
+            fs[j].eta = 1.5 + U(rng);
+        }
+        return fs;
+    }
+}
+
+
+TEST(BeadChain, LayoutRule)
+{
+    BeadChain b;
+    SampleLayout lay;
+    // Integer l/d: s_j = (j - 1/2) d per segment
+    const double l1[] = {3.0, 2.0};
+    b.layout(l1, 2, 1.0, lay);
+    ASSERT_EQ(lay.nSamples(), 5);
+    EXPECT_EQ(lay.begin[1], 3);
+    EXPECT_DOUBLE_EQ(lay.s[0], 0.5);
+    EXPECT_DOUBLE_EQ(lay.s[2], 2.5);
+    EXPECT_DOUBLE_EQ(lay.s[3], 0.5);
+    // rp 10 in 8 segments of 1.25 d: 10 evenly spaced beads per fiber
+    std::vector<double> l8(8, 1.25);
+    b.layout(l8.data(), 8, 1.0, lay);
+    ASSERT_EQ(lay.nSamples(), 10);
+    double S0 = 0;
+    std::vector<double> S;
+    for (int i = 0; i < 8; ++i)
+    {
+        EXPECT_GT(lay.begin[i + 1], lay.begin[i]);   // every segment has one
+        for (int q = lay.begin[i]; q < lay.begin[i + 1]; ++q)
+        {
+            EXPECT_GE(lay.s[q], 0);
+            EXPECT_LT(lay.s[q], 1.25);
+            S.push_back(S0 + lay.s[q]);
+        }
+        S0 += 1.25;
+    }
+    for (int k = 0; k < 10; ++k)
+    {
+        EXPECT_NEAR(S[k], k + 0.5, 1e-14);
+    }
+    EXPECT_EQ(BeadChain::nBeads(10.4, 1.0), 10);
+    EXPECT_EQ(BeadChain::nBeads(0.3, 1.0), 1);
+    // A segment shorter than the spacing without a bead gets one
+    const double l3[] = {2.0, 0.2, 2.0};
+    b.layout(l3, 3, 1.0, lay);
+    EXPECT_EQ(lay.begin[2] - lay.begin[1], 1);
+}
+
+
+TEST(BeadChain, ResistanceMatchesBeadSums)
+{
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> U(-1, 1);
+    BeadChain b;
+    const double d = 0.4, a = 0.2;
+    const Vector3 x0(0.1, 0.2, 0.3);
+    const Vector3 p = Vector3(1, 2, -1).normalized();
+    const double s[] = {0.2, 0.6, 1.0};
+    const std::vector<FlowSample> fl = samplesFor(x0, p, s, 3, rng);
+    SegmentResistance R;
+    b.resistance(p, 1.2, 5.0, d, s, nullptr, 3, fl.data(), R);
+    for (int trial = 0; trial < 5; ++trial)
+    {
+        const Vector3 v(U(rng), U(rng), U(rng)), w(U(rng), U(rng), U(rng));
+        Vector3 F0 = Vector3::Zero(), T0 = Vector3::Zero();
+        for (int j = 0; j < 3; ++j)
+        {
+            const Vector3 r = s[j]*p;
+            const Vector3 Fj = 6*M_PI*fl[j].eta*a*(fl[j].u - v - w.cross(r));
+            F0 += Fj;
+            T0 += 8*M_PI*fl[j].eta*a*a*a*(fl[j].Omega - w) + r.cross(Fj);
+        }
+        Vector3 F, T;
+        applyR(R, v, w, F, T);
+        EXPECT_LT((F - F0).norm(), 1e-12*F0.norm());
+        EXPECT_LT((T - T0).norm(), 1e-12*T0.norm());
+    }
+}
+
+
+TEST(SlenderBody, ResistanceMatchesQuadrature)
+{
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<double> U(-1, 1);
+    SlenderBody sb(3);
+    const double d = 0.1, l = 1.5, L = 6.0;
+    const Vector3 x0(0.1, 0.2, 0.3);
+    const Vector3 p = Vector3(-1, 2, 0.5).normalized();
+    SampleLayout lay;
+    sb.layout(&l, 1, d, lay);
+    ASSERT_EQ(lay.nSamples(), 3);
+    const std::vector<FlowSample> fl = samplesFor(x0, p, lay.s.data(), 3, rng);
+    SegmentResistance R;
+    sb.resistance(p, l, L, d, lay.s.data(), lay.weight.data(), 3, fl.data(), R);
+    const double rp = L/d;
+    const double zperp = 4*M_PI/(std::log(2*rp) + 0.5);
+    const double zpar = 2*M_PI/(std::log(2*rp) - 0.5);
+    const double re = 1.24*rp/std::sqrt(std::log(rp));
+    const double bprime = zperp*L*L/(6*(re*re - 1));
+    const Matrix3 Z = zpar*p*p.transpose()
+        + zperp*(Matrix3::Identity() - p*p.transpose());
+    double wsum = 0;
+    for (int trial = 0; trial < 5; ++trial)
+    {
+        const Vector3 v(U(rng), U(rng), U(rng)), w(U(rng), U(rng), U(rng));
+        Vector3 F0 = Vector3::Zero(), T0 = Vector3::Zero();
+        wsum = 0;
+        for (int q = 0; q < 3; ++q)
+        {
+            const Vector3 r = lay.s[q]*p;
+            const double wq = lay.weight[q]*fl[q].eta;
+            const Vector3 f = wq*Z*(fl[q].u - v - w.cross(r));
+            F0 += f;
+            T0 += r.cross(f) + wq*bprime*(fl[q].Omega - w);
+            wsum += lay.weight[q];
+        }
+        Vector3 F, T;
+        applyR(R, v, w, F, T);
+        EXPECT_LT((F - F0).norm(), 1e-12*F0.norm());
+        EXPECT_LT((T - T0).norm(), 1e-12*T0.norm());
+    }
+    EXPECT_NEAR(wsum, l, 1e-14);                  // Gauss weights sum to l
+    EXPECT_NEAR(SlenderBody::lambda(rp), (re*re - 1)/(re*re + 1), 1e-15);
+}
+
+
+TEST(Hydrodynamics, ResistanceIsSymmetricPositive)
+{
+    // Stokes drag dissipates: the 6x6 resistance about the hinge is
+    // symmetric positive definite for both models
+    BeadChain b;
+    SlenderBody sb;
+    const Vector3 p = Vector3(1, 1, 0.3).normalized();
+    for (const HydrodynamicModel* h :
+        {static_cast<const HydrodynamicModel*>(&b),
+         static_cast<const HydrodynamicModel*>(&sb)})
+    {
+        const double l = 4.0, d = 1.0;
+        SampleLayout lay;
+        h->layout(&l, 1, d, lay);
+        std::vector<FlowSample> fl(lay.nSamples());
+        for (auto& f : fl) f.eta = 2.0;
+        SegmentResistance R;
+        h->resistance(p, l, 12.0, d, lay.s.data(), lay.weight.data(),
+            lay.nSamples(), fl.data(), R);
+        Eigen::Matrix<double, 6, 6> A;
+        A << R.Rvv, R.Rvw, R.Rwv, R.Rww;
+        EXPECT_LT((A - A.transpose()).norm(), 1e-12*A.norm()) << h->name();
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> es(A);
+        EXPECT_GT(es.eigenvalues().minCoeff(), 0) << h->name();
+    }
+}
