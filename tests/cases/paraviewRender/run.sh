@@ -1,0 +1,41 @@
+#!/bin/bash
+# ParaView opens the fiber case with its own OpenFOAM reader (pvpython, a
+# real client, under xvfb-run): the cloud's point count equals the number of
+# segments, and the render differs from the same view of the same case with
+# an empty cloud in pixels of the fibers' own colour (pure red). A mesh
+# outline alone (black) cannot pass. ParaView's reader lists clouds only
+# in written times after 0, so fiberFoam runs first.
+. "$(dirname "$0")/../caseFunctions.sh" "$1"
+
+requireTools blockMesh fiberSeed fiberFoam pvpython xvfb-run
+base="$runDir"
+
+# The fibers case, and the same case with an empty cloud
+for variant in fibers empty
+do
+    runDir="$base/$variant"
+    freshCase "$FIBERFOAM_DIR/tutorials/fibersInBox"
+    if [ "$variant" = empty ]
+    then
+        # keep the header, drop every hinge row: fiberSeed writes 0 segments
+        grep -v '^[0-9]' constant/fibers.csv > constant/fibers.csv.new
+        mv constant/fibers.csv.new constant/fibers.csv
+    fi
+    runStep blockMesh
+    runStep fiberSeed
+    runStep fiberFoam
+done
+
+nSeg="$(grep -o 'Seeded [0-9]* fibers, [0-9]* segments' "$base/fibers/log.fiberSeed" | awk '{print $4}')"
+[ -n "$nSeg" ] && [ "$nSeg" -gt 0 ] || fail "could not read the segment count from log.fiberSeed"
+
+cd "$base" || fail "cannot enter $base"
+# -a: a free display number; ParaView needs an X server for its render window
+xvfb-run -a -s "-screen 0 1024x768x24" pvpython "$testDir/render.py" "$base/fibers" fibers.png "$nSeg" \
+    >log.pvpython.fibers 2>&1 || { cat log.pvpython.fibers; fail "pvpython on the fibers case"; }
+xvfb-run -a -s "-screen 0 1024x768x24" pvpython "$testDir/render.py" "$base/empty" empty.png -1 \
+    >log.pvpython.empty 2>&1 || { cat log.pvpython.empty; fail "pvpython on the empty case"; }
+grep "^POINTS" log.pvpython.fibers log.pvpython.empty
+
+"$PYTHON" "$testDir/comparePixels.py" fibers.png empty.png "$nSeg" || fail "render comparison"
+echo "paraviewRender: passed"

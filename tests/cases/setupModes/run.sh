@@ -1,0 +1,44 @@
+#!/bin/bash
+# bin/fiberFoam-setup with an OpenFOAM already sourced: it uses that
+# OpenFOAM as it is (no kit is made, no OpenFOAM package is installed), warns
+# for another ESI release, and stops with one clear sentence for a non-ESI
+# OpenFOAM or one without wmake.
+. "$(dirname "$0")/../caseFunctions.sh" "$1"
+
+rm -rf "$runDir"
+mkdir -p "$runDir"
+cd "$runDir" || fail "cannot enter $runDir"
+setup="$FIBERFOAM_DIR/bin/fiberFoam-setup"
+# The kit sourced by etc/bashrc plays the user's OpenFOAM; the kit directory
+# setup would use is pointed somewhere else, so any kit work would show there
+export FIBERFOAM_SETUP_DIR="$runDir/setup"
+export FIBERFOAM_KIT_DIR="$runDir/no-kit"
+pkgsBefore="$(dpkg-query -W -f='${Package} ${Version}\n' 'openfoam*' 'libopenfoam*' 2>/dev/null)"
+
+"$setup" >log.user 2>&1 || { cat log.user; fail "setup with a sourced OpenFOAM failed"; }
+grep -q "using the sourced OpenFOAM at $WM_PROJECT_DIR" log.user || fail "setup did not say it uses the sourced OpenFOAM"
+grep -q "OK: OpenFOAM programs compile and run" log.user || fail "setup did not verify by compiling a program"
+[ ! -e "$FIBERFOAM_KIT_DIR" ] || fail "setup made a kit although an OpenFOAM was sourced"
+[ "$pkgsBefore" = "$(dpkg-query -W -f='${Package} ${Version}\n' 'openfoam*' 'libopenfoam*' 2>/dev/null)" ] \
+    || fail "setup changed the OpenFOAM packages"
+
+# Idempotent: the second run only checks
+"$setup" >log.user2 2>&1 || fail "second setup run failed"
+grep -q "everything is in place" log.user2 || fail "second setup run did not find everything in place"
+grep -q "verifying" log.user2 && fail "second setup run verified again"
+
+# Another ESI release: a warning, not an error
+WM_PROJECT_VERSION=v2312 "$setup" >log.otherESI 2>&1 || { cat log.otherESI; fail "setup refused another ESI release"; }
+grep -q "WARNING: fiberFoam is tested with v1912" log.otherESI || fail "no warning for another ESI release"
+
+# Foundation line: one clear sentence, non-zero exit
+if WM_PROJECT_VERSION=11 "$setup" >log.foundation 2>&1; then fail "setup accepted OpenFOAM 11 (Foundation)"; fi
+grep -q "ERROR: the sourced OpenFOAM (11 at .*) is not an ESI release" log.foundation || { cat log.foundation; fail "unclear message for a Foundation OpenFOAM"; }
+[ "$(wc -l < log.foundation)" -le 2 ] || { cat log.foundation; fail "more than the sentence for a Foundation OpenFOAM"; }
+
+# An installation without wmake (a binary-only package)
+mkdir -p fakeFoam/etc
+if WM_PROJECT_DIR="$runDir/fakeFoam" "$setup" >log.nowmake 2>&1; then fail "setup accepted an OpenFOAM without wmake"; fi
+grep -q "has no wmake" log.nowmake || { cat log.nowmake; fail "unclear message for an OpenFOAM without wmake"; }
+
+echo "setupModes: passed"
