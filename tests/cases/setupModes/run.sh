@@ -41,4 +41,41 @@ mkdir -p fakeFoam/etc
 if WM_PROJECT_DIR="$runDir/fakeFoam" "$setup" >log.nowmake 2>&1; then fail "setup accepted an OpenFOAM without wmake"; fi
 grep -q "has no wmake" log.nowmake || { cat log.nowmake; fail "unclear message for an OpenFOAM without wmake"; }
 
+# Kit mode, failures that must end in one sentence (fake tools on PATH)
+unset WM_PROJECT_DIR
+mkdir -p fakebin
+realId="$(command -v id)"
+# a user without root and without sudo, with a package missing
+cat >fakebin/id <<FAKE
+#!/bin/sh
+[ "\$1" = "-u" ] && { echo 1000; exit 0; }
+exec "$realId" "\$@"
+FAKE
+cat >fakebin/sudo <<'FAKE'
+#!/bin/sh
+exit 1
+FAKE
+cat >fakebin/dpkg-query <<'FAKE'
+#!/bin/sh
+exit 1
+FAKE
+chmod +x fakebin/*
+if PATH="$runDir/fakebin:$PATH" "$setup" >log.noroot 2>&1; then fail "setup went on without root, sudo or packages"; fi
+grep -q "ERROR: installing .* needs root or password-less sudo" log.noroot || { cat log.noroot; fail "unclear message without root"; }
+[ "$(grep -c ERROR log.noroot)" -eq 1 ] || { cat log.noroot; fail "more than one error without root"; }
+
+# no network to the archive, with a half-unpacked cache left behind
+rm fakebin/id fakebin/sudo fakebin/dpkg-query
+cat >fakebin/apt-get <<'FAKE'
+#!/bin/sh
+echo "E: Failed to fetch (no network)" 1>&2
+exit 100
+FAKE
+chmod +x fakebin/apt-get
+mkdir -p "$FIBERFOAM_KIT_DIR.partial/openfoam-1912.200626/src" "$FIBERFOAM_KIT_DIR/src"
+if PATH="$runDir/fakebin:$PATH" "$setup" >log.nonet 2>&1; then fail "setup went on without network"; fi
+grep -qE "ERROR: .*(no network to the package archive|no network to the archive)" log.nonet || { cat log.nonet; fail "unclear message without network"; }
+[ "$(grep -c ERROR log.nonet)" -eq 1 ] || { cat log.nonet; fail "more than one error without network"; }
+grep -q "incomplete or stale" log.nonet || { cat log.nonet; fail "the half-unpacked kit was not noticed"; }
+
 echo "setupModes: passed"
