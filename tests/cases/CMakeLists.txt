@@ -9,7 +9,11 @@ function(fiberfoam_case_test name script label)
 endfunction()
 
 fiberfoam_case_test(fiberSegmentIO fiberSegmentIO/run.sh foam)
+fiberfoam_case_test(setupModes setupModes/run.sh foam)
 fiberfoam_case_test(fibersInBox fibersInBox/run.sh case)
+fiberfoam_case_test(fiberPostProcess fiberPostProcess/run.sh case)
+fiberfoam_case_test(jefferyOrbit jefferyOrbit/run.sh case)
+fiberfoam_case_test(fiberCloudPropertiesErrors fiberCloudPropertiesErrors/run.sh case)
 
 # The project's shell scripts: shellcheck warnings fail (variables that come
 # from sourced OpenFOAM/fiberFoam files are exempt: SC2154, SC1090, SC1091)
@@ -26,3 +30,4 @@ add_test(NAME lint/shellcheck
         ${CMAKE_SOURCE_DIR}/Allwclean ${CMAKE_SOURCE_DIR}/Allbench ${CMAKE_SOURCE_DIR}/.ci/run
         ${CMAKE_SOURCE_DIR}/bin/fiberFoam-setup ${PROJECT_SCRIPTS})
 set_tests_properties(lint/shellcheck PROPERTIES LABELS lint)
+fiberfoam_case_test(paraviewRender paraviewRender/run.sh case)

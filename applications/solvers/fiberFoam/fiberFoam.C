@@ -9,13 +9,18 @@ Group
     grpLagrangianSolvers
 
 Description
-    Transient solver for fibers (chains of rigid segments) carried by a
-    given matrix flow.
+    Transient solver for fibers (chains of rigid segments joined by hinges)
+    carried by a given matrix flow (one-way coupling).
 
-    This build reads the fiber cloud of the case, runs the time loop and
-    writes the cloud at write times. The fiber dynamics (flow sampling,
-    chain solve, bending, contact, breakage) are not in this build yet: the
-    fibers do not move, and the log says so.
+    Reads the fiber cloud of the case (lagrangian/fiberCloud, e.g. from
+    fiberSeed) and constant/fiberCloudProperties (material, hydrodynamics,
+    flowProvider, integrator, bending: see fiberCloud.H). Each time step
+    the cloud gathers its chains, solves their rates in the flow
+    (fiberCore), moves the segments and writes the cloud at write times.
+    The time step is the case's deltaT.
+
+    Not in this build: fiber-fiber contact, wall interaction, breakage and
+    parallel runs.
 
 Usage
     fiberFoam [-case dir]
@@ -33,7 +38,7 @@ int main(int argc, char *argv[])
     (
         "Fibers (chains of rigid segments) in a given flow."
     );
-    // The fibers of one chain must be solved together; until the gather
+    // The segments of one chain must be solved together; until the gather
     // over processors exists, a parallel run would be silently wrong
     argList::noParallel();
 
@@ -41,25 +46,23 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
 
-    fiberCloud fibers(mesh);
+    fiberCloud fibers(mesh, fiberCloud::defaultName, true, true);
 
     Info<< "fiberCloud " << fibers.name() << ": "
         << fibers.nFibers() << " fibers, "
         << returnReduce(fibers.size(), sumOp<label>()) << " segments, "
-        << "total length " << fibers.totalLength() << " m" << nl
-        << "Fiber dynamics are not part of this build: the fibers are"
-        << " carried through the time loop unchanged." << nl << endl;
+        << "total length " << fibers.totalLength() << " m" << nl << endl;
 
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.loop())
     {
-        Info<< "Time = " << runTime.timeName() << nl << endl;
+        fibers.evolve();
 
         runTime.write();
-
-        runTime.printExecutionTime(Info);
     }
+
+    runTime.printExecutionTime(Info);
 
     Info<< "End\n" << endl;
 

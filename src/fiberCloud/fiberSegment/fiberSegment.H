@@ -149,6 +149,12 @@ public:
             return direction_;
         }
 
+        //- Unit direction p_i (the cloud sets it after a step)
+        vector& direction()
+        {
+            return direction_;
+        }
+
         scalar length() const
         {
             return length_;

@@ -1,0 +1,133 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::flowProviderModel
+
+Description
+    Run-time selection of the matrix flow the fibers see (MODEL.md
+    "Hydrodynamics"). A model is the core's flow interface
+    (fiberCore::FlowField): at given points and time it returns u,
+    Omega = curl(u)/2 and the dynamic viscosity eta = rho nu, rho the
+    matrix density of the cloud's material block. Always names a model.
+
+    Before a fiber's step the cloud hands the model the cell of the
+    fiber's first segment (setSeedCell); a mesh-based model starts its
+    point location there.
+
+Usage
+    \verbatim
+    flowProvider
+    {
+        model       analytic;           // analytic | frozen
+        analyticCoeffs { flow simpleShear; shearRate 1; nu 1; }
+    }
+    \endverbatim
+
+    \table
+        Property    | Description                   | Required | Default
+        model       | analytic or frozen            | yes      |
+        \<model\>Coeffs | coefficients of the model | yes      |
+    \endtable
+
+SourceFiles
+    flowProviderModel.C
+    flowProviderModelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef flowProviderModel_H
+#define flowProviderModel_H
+
+#include "fvMesh.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+#include "flow/FlowField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class flowProviderModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class flowProviderModel
+:
+    public fiberCore::FlowField
+{
+protected:
+
+    //- The \<type\>Coeffs sub-dictionary
+    const dictionary coeffs_;
+
+    //- The fiber case's mesh
+    const fvMesh& mesh_;
+
+    //- Matrix density [kg/m^3]: eta = rho nu
+    const scalar rho_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("flowProviderModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        flowProviderModel,
+        dictionary,
+        (const dictionary& dict, const fvMesh& mesh, const scalar rho),
+        (dict, mesh, rho)
+    );
+
+
+    // Constructors
+
+        //- Construct from the concern's dictionary and the model name
+        flowProviderModel
+        (
+            const dictionary& dict,
+            const word& type,
+            const fvMesh& mesh,
+            const scalar rho
+        );
+
+        //- Select from the "flowProvider" sub-dictionary of dict
+        static autoPtr<flowProviderModel> New
+        (
+            const dictionary& dict,
+            const fvMesh& mesh,
+            const scalar rho
+        );
+
+
+    //- Destructor
+    virtual ~flowProviderModel() = default;
+
+
+    // Member Functions
+
+        //- Cell of the fiber case's mesh where the next sample() starts
+        //  its point location (-1: none); only mesh-based models use it
+        virtual void setSeedCell(const label celli) const
+        {}
+
+        //- Sample points that lay outside the flow domain so far
+        virtual label nOutside() const
+        {
+            return 0;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
