@@ -49,12 +49,12 @@ for k, case in enumerate(cases):
                      "maxHingeAngle": f"{angle.max():.2e}"})
         if plt:
             ax = axes[k, 0]
-            line, = ax.plot(t*gdot, orbits.phi(e), label=f"fiber {fid}: rp {rp:g}")
-            ax.plot(t*gdot, orbits.jefferyPhi(t, re_, Tth), "--",
-                    color=line.get_color(), lw=0.8)
+            ax.plot(t*gdot, orbits.phi(e), lw=3, alpha=0.6, label=f"fiber {fid}: rp {rp:g}")
+            # black on top: the simulation lies under it where they agree
+            ax.plot(t*gdot, orbits.jefferyPhi(t, re_, Tth), "k--", lw=0.8)
     if not plt:
         continue
-    ax.set_title(f"{model} (dashed: Jeffery, {'N beads' if model == 'beadChain' else 'Cox re'})")
+    ax.set_title(f"{model} (black dashed: Jeffery, {'N beads' if model == 'beadChain' else 'Cox re'})")
     ax.set_xlabel(r"$\dot\gamma t$")
     ax.set_ylabel(r"$\phi$ [rad]")
     ax.legend(fontsize=8)
