@@ -9,10 +9,13 @@ Group
     grpPreProcessingUtilities
 
 Description
-    Puts fibers into a case: writes the fiber cloud at the start time.
+    Puts fibers into a case: writes the fiber cloud at the start time,
+    either read from a CSV of hinges (method csv) or generated: straight,
+    non-overlapping fibers in a box, a cylinder or a cellZone, up to a
+    number of fibers or a volume fraction (docs/fiberSeed.md).
 
-    Fibers come from a CSV file of hinge coordinates, one row per hinge, in
-    order along each fiber (a fiber of N segments has N+1 rows):
+    csv: one row per hinge, in order along each fiber (a fiber of N
+    segments has N+1 rows):
     \verbatim
         fiberId,x,y,z
         0,0.001,0.002,0.0005
@@ -20,14 +23,49 @@ Description
         ...
     \endverbatim
     A header line is optional, '#' starts a comment. Rows of one fiber must
-    be consecutive. Each segment becomes one particle at its centre. The
-    cloud is written with the case's writeFormat (ascii or binary): v1912's
-    barycentric "coordinates" cannot be written by hand.
+    be consecutive. Each segment becomes one particle at its centre.
+
+    box, cylinder, cellZone: random sequential addition (RSA).
+      1. Draw all fibers first: length L and diameter d from their
+         distributions (seedDistribution) until there are count of them,
+         or until their volume sum(pi d^2 L/4 + pi d^3/6) reaches
+         volumeFraction times the region volume (the last fiber overshoots
+         by less than its own volume). Each fiber has
+         N = max(1, round(L/segmentLength)) (or nSegments) equal segments.
+      2. Place them largest volume first (fiberId in that order): per
+         trial a direction (seedOrientation), then a centre uniform among
+         those that can hold the fiber (seedRegion), then the tests, the
+         cheapest first: inside the region, no overlap with a placed fiber
+         (axis-axis distance >= a_i + a_j, fiberPacker: O(1) per trial),
+         axis ends and segment centres inside the mesh. A fiber is
+         placed at its first trial that passes; its L and d are not
+         redrawn, so the placed lengths follow the distribution.
+      3. After maxAttempts failed trials for one fiber the packing is
+         taken as saturated: FatalError stating the fibers placed, the
+         volume fraction reached and the attempts (nothing is written).
+    Options that pack denser than plain RSA (which saturates near
+    phi rp ~ 2-3 for random 3-D orientations):
+      - lattice (aligned, randomPlanar, histogram): the fiber axes lie on
+        a hexagonal lattice of lines of spacing d_max parallel to the
+        direction (aligned), or in planes d_max apart normal to the plane
+        normal (planar); RSA then runs along the lines or in the planes.
+      - relaxInterval n: after every n failed trials for a fiber, one
+        Monte Carlo sweep moves every placed fiber by a random
+        translation (uniform in a cube of edge 2 step) and a symmetric
+        random rotation (seedOrientation::perturb, angle ~ 2 step/L),
+        accepted when it passes the same tests. The step adapts to keep
+        the acceptance in [0.3, 0.5]. Hard-rod moves open room for
+        insertion. Moves keep the orientation support (aligned stays
+        aligned) but not its distribution: dense random3D packings of
+        long fibers order (see the eigenvalues of <pp> in the log).
+
+    The cloud is written with the case's writeFormat (ascii or binary):
+    v1912's barycentric "coordinates" cannot be written by hand.
 
 Usage
     fiberSeed [-case dir] [-dict file]
 
-    system/fiberSeedDict:
+    system/fiberSeedDict, from a CSV:
     \verbatim
     cloud       fiberCloud;     // optional, default fiberCloud
     method      csv;
@@ -38,31 +76,99 @@ Usage
     }
     \endverbatim
 
+    Generated:
+    \verbatim
+    method          box;                    // box cylinder cellZone
+    boxCoeffs       { min (0 0 0); max (1e-3 5e-4 5e-4); }
+    // cylinderCoeffs  { p1 (0 0 0); p2 (1e-3 0 0); radius 2e-4; }
+    // cellZoneCoeffs  { name fiberZone; }
+
+    volumeFraction  0.1;                    // or: count 100;
+    length          { distribution normal; mean 2e-4; sd 2e-5; }
+    diameter        { distribution fixed; value 2e-5; }
+    segmentLength   5e-5;                   // or: nSegments 4;
+    orientation     { type randomPlanar; normal (0 0 1); }
+    seed            7;
+    \endverbatim
+
+    \table
+        Property       | Description                            | Required | Default
+        cloud          | cloud name                             | no       | fiberCloud
+        method         | csv box cylinder cellZone              | yes      |
+        csvCoeffs/file | csv: the CSV of hinges                 | csv      |
+        csvCoeffs/diameter | csv: fiber diameter [m]            | csv      |
+        boxCoeffs/min, max | box corners [m]                    | box      |
+        cylinderCoeffs/p1, p2, radius | cylinder axis ends, radius [m] | cylinder |
+        cellZoneCoeffs/name | the cellZone                      | cellZone |
+        count          | number of fibers (or volumeFraction)   | one of   |
+        volumeFraction | fiber volume / region volume, (0, 1)   | the two  |
+        length         | fiber length L (seedDistribution) [m]  | yes      |
+        diameter       | fiber diameter d (seedDistribution) [m]| yes      |
+        segmentLength  | target segment length [m] (or nSegments) | one of |
+        nSegments      | segments per fiber                     | the two  |
+        orientation    | seedOrientation                        | yes      |
+        seed           | seed of the random stream              | no       | 1
+        maxAttempts    | failed trials for one fiber before stopping | no  | 100000
+        lattice        | lattice lines/planes (not random3D)    | no       | false
+        relaxInterval  | failed trials between MC sweeps (0: off) | no     | 0
+    \endtable
+    The same seed and dictionary give the same cloud, bit for bit.
+
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "fiberCloud.H"
 #include "IFstream.H"
 #include "stringOps.H"
+#include "MinMax.H"
+#include "seedDistribution.H"
+#include "seedOrientation.H"
+#include "seedRegion.H"
+#include "fiberPacker.H"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace
 {
 
+using namespace Foam;
+
+enum class seedMethod { csv, box, cylinder, cellZone };
+
+const Enum<seedMethod> seedMethodNames
+({
+    { seedMethod::csv, "csv" },
+    { seedMethod::box, "box" },
+    { seedMethod::cylinder, "cylinder" },
+    { seedMethod::cellZone, "cellZone" },
+});
+
+
+enum class packingType { rsa, lattice, growth };
+
+const Enum<packingType> packingTypeNames
+({
+    { packingType::rsa, "rsa" },
+    { packingType::lattice, "lattice" },
+    { packingType::growth, "growth" },
+});
+
+
 struct hingeRow
 {
-    Foam::label fiberId;
-    Foam::point x;
-    Foam::label lineNo;
+    label fiberId;
+    point x;
+    label lineNo;
 };
 
 
 // Read all rows of a CSV of fiberId,x,y,z
-Foam::DynamicList<hingeRow> readHingeCsv(const Foam::fileName& file)
+DynamicList<hingeRow> readHingeCsv(const fileName& file)
 {
-    using namespace Foam;
-
     IFstream is(file);
     if (!is.good())
     {
@@ -111,38 +217,15 @@ Foam::DynamicList<hingeRow> readHingeCsv(const Foam::fileName& file)
     return rows;
 }
 
-} // End anonymous namespace
 
-
-int main(int argc, char *argv[])
+// method csv: the fibers of a CSV of hinges
+void seedFromCsv
+(
+    const Time& runTime,
+    const dictionary& seedDict,
+    fiberCloud& fibers
+)
 {
-    argList::addNote
-    (
-        "Write the fiber cloud at the start time from a CSV of hinges."
-    );
-    argList::noParallel();
-    argList::addOption("dict", "file", "Alternative fiberSeedDict");
-
-    #include "setRootCase.H"
-    #include "createTime.H"
-    #include "createMesh.H"
-
-    const word dictName("fiberSeedDict");
-    #include "setSystemMeshDictionaryIO.H"
-    IOdictionary seedDict(dictIO);
-
-    const word cloudName
-    (
-        seedDict.getOrDefault<word>("cloud", fiberCloud::defaultName)
-    );
-    const word method(seedDict.get<word>("method"));
-    if (method != "csv")
-    {
-        FatalIOErrorInFunction(seedDict)
-            << "Unknown method " << method << " for keyword 'method'."
-            << " Valid methods: (csv)" << nl
-            << exit(FatalIOError);
-    }
     const dictionary& coeffs = seedDict.subDict("csvCoeffs");
     fileName csvFile(coeffs.get<fileName>("file"));
     csvFile.expand();
@@ -154,10 +237,7 @@ int main(int argc, char *argv[])
 
     const DynamicList<hingeRow> rows(readHingeCsv(csvFile));
 
-    fiberCloud fibers(mesh, cloudName, false);
-
     labelHashSet seen;
-    label nFibers = 0;
     label start = 0;
     while (start < rows.size())
     {
@@ -203,11 +283,446 @@ int main(int argc, char *argv[])
                     << exit(FatalError);
             }
         }
-        ++nFibers;
         start = end;
     }
+}
 
-    Info<< "Seeded " << nFibers << " fibers, " << fibers.size()
+
+// Capsule volume of a straight fiber
+scalar fiberVolume(const scalar L, const scalar d)
+{
+    using constant::mathematical::pi;
+    return pi*sqr(d)*L/4 + pi*pow3(d)/6;
+}
+
+
+// Methods box, cylinder, cellZone: random sequential addition
+void seedRandomly
+(
+    const Time& runTime,
+    const fvMesh& mesh,
+    const dictionary& dict,
+    const seedMethod method,
+    fiberCloud& fibers
+)
+{
+    const auto wallStart = std::chrono::steady_clock::now();
+    const fileName casePath(runTime.path());
+
+    const seedRegion region
+    (
+        mesh,
+        dict,
+        seedRegion::regionTypeNames.get(seedMethodNames[method])
+    );
+    const seedDistribution lengthDist(dict, "length", casePath);
+    const seedDistribution diameterDist(dict, "diameter", casePath);
+    const seedOrientation orientation(dict, casePath);
+    using oType = seedOrientation::orientationType;
+
+    const bool byCount = dict.found("count");
+    if (byCount == dict.found("volumeFraction"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Give exactly one of the keywords count and volumeFraction"
+            << nl << exit(FatalIOError);
+    }
+    const bool bySegmentLength = dict.found("segmentLength");
+    if (bySegmentLength == dict.found("nSegments"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Give exactly one of the keywords segmentLength and nSegments"
+            << nl << exit(FatalIOError);
+    }
+    const scalar segmentLength =
+        bySegmentLength
+      ? dict.getCheck<scalar>("segmentLength", scalarMinMax::ge(VSMALL))
+      : 0;
+    const label nSegmentsFixed =
+        bySegmentLength ? 0 : dict.getCheck<label>("nSegments", labelMinMax::ge(1));
+
+    const label seed = dict.getOrDefault<label>("seed", 1);
+    const label maxAttempts =
+        dict.getCheckOrDefault<label>("maxAttempts", 100000, labelMinMax::ge(1));
+    const packingType packing =
+        packingTypeNames.getOrDefault("packing", dict, packingType::rsa);
+    if
+    (
+        packing == packingType::lattice
+     && orientation.type() == oType::random3D
+    )
+    {
+        FatalIOErrorInFunction(dict)
+            << "packing lattice needs an orientation of type aligned,"
+            << " randomPlanar or histogram, not random3D" << nl
+            << exit(FatalIOError);
+    }
+    const dictionary& growthDict = dict.subOrEmptyDict("growthCoeffs");
+    const bool growth = (packing == packingType::growth);
+    const scalar initialScale =
+        growth
+      ? growthDict.getCheckOrDefault<scalar>
+        (
+            "initialScale", 0.5, scalarMinMax(VSMALL, 1)
+        )
+      : 1;
+    const label maxSweeps =
+        growth
+      ? growthDict.getCheckOrDefault<label>
+        (
+            "maxSweeps", 20000, labelMinMax::ge(1)
+        )
+      : 0;
+
+    Info<< region.describe().c_str() << nl
+        << lengthDist.describe().c_str() << nl
+        << diameterDist.describe().c_str() << nl
+        << orientation.describe().c_str() << nl
+        << "seed " << seed << ", maxAttempts " << maxAttempts
+        << ", packing " << packingTypeNames[packing];
+    if (growth)
+    {
+        Info<< " (initialScale " << initialScale << ", maxSweeps "
+            << maxSweeps << ")";
+    }
+    Info<< nl;
+
+    seedRandom rng(static_cast<std::uint64_t>(seed));
+
+    // 1. Draw the fibers
+    DynamicList<scalar> Ldraw;
+    DynamicList<scalar> ddraw;
+    const auto drawOne = [&]()
+    {
+        Ldraw.append(lengthDist.sample(rng));
+        ddraw.append(diameterDist.sample(rng));
+        return fiberVolume(Ldraw.last(), ddraw.last());
+    };
+    scalar vTarget = 0;
+    if (byCount)
+    {
+        const label count = dict.getCheck<label>("count", labelMinMax::ge(1));
+        for (label i = 0; i < count; ++i)
+        {
+            vTarget += drawOne();
+        }
+    }
+    else
+    {
+        const scalar phi =
+            dict.getCheck<scalar>("volumeFraction", scalarMinMax(VSMALL, 1));
+        // Far more fibers than any packing holds is a wrong unit
+        const label maxFibers = 50000000;
+        scalar v = 0;
+        while (v < phi*region.volume())
+        {
+            v += drawOne();
+            if (Ldraw.size() > maxFibers)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "volumeFraction " << phi << " of a region of "
+                    << region.volume() << " m^3 needs over " << maxFibers
+                    << " fibers: check the units of length and diameter"
+                    << nl << exit(FatalIOError);
+            }
+        }
+        vTarget = phi*region.volume();
+    }
+    const label n = Ldraw.size();
+
+    // Largest volume first (stable: ties keep the order drawn)
+    labelList order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort
+    (
+        order.begin(), order.end(),
+        [&](const label i, const label j)
+        {
+            return fiberVolume(Ldraw[i], ddraw[i]) > fiberVolume(Ldraw[j], ddraw[j]);
+        }
+    );
+    scalarList L(n), a(n);
+    labelList nSeg(n);
+    scalar dMax = 0;
+    forAll(order, f)
+    {
+        L[f] = Ldraw[order[f]];
+        a[f] = 0.5*ddraw[order[f]];
+        dMax = max(dMax, 2*a[f]);
+        nSeg[f] =
+            bySegmentLength
+          ? max(label(1), label(std::round(L[f]/segmentLength)))
+          : nSegmentsFixed;
+    }
+
+    scalar vDrawn = 0;
+    forAll(L, f)
+    {
+        vDrawn += fiberVolume(L[f], 2*a[f]);
+    }
+    Info<< "Drew " << n << " fibers: volume fraction "
+        << vDrawn/region.volume() << ", mean length " << sum(L)/n << " m"
+        << nl << endl;
+
+    // 2. Place them
+    fiberPacker packer(region.bounds(), L, a);
+    Info<< "Overlap grid " << packer.nCells() << " cells" << nl;
+
+    // Lattice: lines (aligned) or planes (planar) of spacing just over dMax,
+    // through a point a_max inside the lower bounding-box corner
+    const scalar spacing = dMax*(1 + 1e-9);
+    const point latticeOrigin(region.bounds().min() + vector::one*0.5*spacing);
+    const vector axis(orientation.axis());
+    vector e1(Zero), e2(Zero);
+    {
+        const vector t = (mag(axis.x()) < 0.9) ? vector(1, 0, 0) : vector(0, 1, 0);
+        e1 = t - (t & axis)*axis;
+        e1 /= mag(e1);
+        e2 = axis ^ e1;
+    }
+    const auto snap = [&](const point& c)
+    {
+        const vector r(c - latticeOrigin);
+        if (orientation.type() == oType::aligned)
+        {
+            // Hexagonal lattice in the (e1, e2) plane
+            const scalar u = r & e1;
+            const scalar v = r & e2;
+            const scalar row = std::sqrt(3.0)/2*spacing;
+            const scalar j = std::round(v/row);
+            const scalar i = std::round((u - 0.5*j*spacing)/spacing);
+            return point
+            (
+                c + ((i + 0.5*j)*spacing - u)*e1 + (j*row - v)*e2
+            );
+        }
+        const scalar w = r & axis;
+        return point(c + (std::round(w/spacing)*spacing - w)*axis);
+    };
+
+    List<point> centre(n, Zero);
+    List<vector> dir(n, Zero);
+
+    // The radii are scaled by scale: 1, or growing from initialScale
+    scalar scale = initialScale;
+    const auto accepted = [&](const label f, const point& c, const vector& p)
+    {
+        return
+            region.contains(c, p, L[f], scale*a[f])
+         && packer.fits(f, c, p, scale)
+         && region.insideMesh(c, p, L[f], nSeg[f]);
+    };
+    const auto volumeFraction = [&](const label nPlaced)
+    {
+        scalar v = 0;
+        for (label f = 0; f < nPlaced; ++f)
+        {
+            v += fiberVolume(L[f], 2*scale*a[f]);
+        }
+        return v/region.volume();
+    };
+
+    label nSweeps = 0;
+    long nAttempts = 0;
+    const label logEvery = max(label(1), n/10);
+    for (label f = 0; f < n; ++f)
+    {
+        label tries = 0;
+        while (true)
+        {
+            ++nAttempts;
+            ++tries;
+            const vector p(orientation.sample(rng));
+            point c;
+            if (region.sampleCentre(p, L[f], scale*a[f], rng, c))
+            {
+                if (packing == packingType::lattice)
+                {
+                    c = snap(c);
+                }
+                if (accepted(f, c, p))
+                {
+                    centre[f] = c;
+                    dir[f] = p;
+                    packer.insert(f, c, p);
+                    break;
+                }
+            }
+            if (tries >= maxAttempts)
+            {
+                FatalErrorInFunction
+                    << "No room for fiber " << f << " (L " << L[f] << ", d "
+                    << 2*a[f] << ") after maxAttempts " << maxAttempts
+                    << " trials: placed " << f << " of " << n << " fibers,"
+                    << " volume fraction reached " << volumeFraction(f)
+                    << (growth ? " at diameter scale " : "")
+                    << (growth ? Foam::name(scale) : word::null)
+                    << " (target " << vTarget/region.volume() << ") after "
+                    << nAttempts << " attempts." << nl
+                    << "The packing is saturated: lower the target, raise"
+                    << " maxAttempts, or use packing lattice (aligned,"
+                    << " planar) or growth (a lower initialScale)." << nl
+                    << "Nothing was written." << exit(FatalError);
+            }
+        }
+        if ((f + 1) % logEvery == 0 || f + 1 == n)
+        {
+            Info<< "    placed " << f + 1 << " of " << n
+                << ", volume fraction " << volumeFraction(f + 1)
+                << ", attempts " << nAttempts << endl;
+        }
+    }
+
+    // Growth: Monte Carlo sweeps, each followed by growing the radii
+    // half-way to the largest scale without overlap, until scale = 1
+    scalar step = 0.5*dMax;
+    while (scale < 1)
+    {
+        if (nSweeps >= maxSweeps)
+        {
+            FatalErrorInFunction
+                << "The radii reached the scale " << scale << " of d after"
+                << " maxSweeps " << maxSweeps << " sweeps: volume fraction"
+                << " reached " << volumeFraction(n) << " (target "
+                << vTarget/region.volume() << ") with " << n << " fibers"
+                << " after " << nAttempts << " attempts." << nl
+                << "The packing is saturated: lower the target or raise"
+                << " maxSweeps." << nl << "Nothing was written."
+                << exit(FatalError);
+        }
+
+        // One sweep: every fiber a random translation (cube of edge
+        // 2 step) and rotation (perturb, angle ~ 2 step/L), kept if valid
+        label nMoved = 0;
+        for (label f = 0; f < n; ++f)
+        {
+            const vector dx
+            (
+                step*(2*rng.sample01() - 1),
+                step*(2*rng.sample01() - 1),
+                step*(2*rng.sample01() - 1)
+            );
+            const point c(centre[f] + dx);
+            const vector p(orientation.perturb(dir[f], 2*step/L[f], rng));
+            packer.remove(f);
+            if (accepted(f, c, p))
+            {
+                centre[f] = c;
+                dir[f] = p;
+                ++nMoved;
+            }
+            packer.insert(f, centre[f], dir[f]);
+        }
+        ++nSweeps;
+        const scalar rate = scalar(nMoved)/n;
+        if (rate < 0.3)
+        {
+            step = max(0.7*step, 1e-6*dMax);
+        }
+        else if (rate > 0.5)
+        {
+            step = min(1.3*step, dMax);
+        }
+
+        scalar sMax = 1;
+        for (label f = 0; f < n; ++f)
+        {
+            sMax = min
+            (
+                sMax,
+                min
+                (
+                    packer.contactRatio(f),
+                    region.wallRatio(centre[f], dir[f], L[f], a[f])
+                )
+            );
+        }
+        scale = (sMax >= 1) ? 1 : scale + 0.5*(sMax - scale);
+
+        if (nSweeps % 100 == 0 || scale == 1)
+        {
+            Info<< "    sweep " << nSweeps << ": diameter scale " << scale
+                << ", volume fraction " << volumeFraction(n)
+                << ", step " << step << ", moves accepted " << rate << endl;
+        }
+    }
+    const scalar vPlaced = volumeFraction(n)*region.volume();
+
+    // 3. The cloud
+    symmTensor A(Zero);
+    for (label f = 0; f < n; ++f)
+    {
+        const scalar l = L[f]/nSeg[f];
+        for (label k = 0; k < nSeg[f]; ++k)
+        {
+            const point c(centre[f] + ((k + 0.5)*l - 0.5*L[f])*dir[f]);
+            if (!fibers.addSegment(c, f, k, dir[f], l, 2*a[f]))
+            {
+                FatalErrorInFunction
+                    << "Segment " << k << " of fiber " << f << " at " << c
+                    << " passed the mesh test but is outside the mesh"
+                    << abort(FatalError);
+            }
+        }
+        A += sqr(dir[f]);
+    }
+    A /= n;
+
+    const scalar seconds = std::chrono::duration<scalar>
+    (
+        std::chrono::steady_clock::now() - wallStart
+    ).count();
+
+    Info<< nl << "Placed " << n << " fibers, volume fraction "
+        << vPlaced/region.volume() << " (target "
+        << vTarget/region.volume() << "), attempts " << nAttempts;
+    if (growth)
+    {
+        Info<< ", growth sweeps " << nSweeps;
+    }
+    Info<< ", seeding time " << seconds << " s" << nl
+        << "Orientation tensor <pp> eigenvalues " << eigenValues(A) << nl;
+}
+
+} // End anonymous namespace
+
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Write the fiber cloud at the start time: from a CSV of hinges, or"
+        " non-overlapping random fibers in a box, cylinder or cellZone."
+    );
+    argList::noParallel();
+    argList::addOption("dict", "file", "Alternative fiberSeedDict");
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    const word dictName("fiberSeedDict");
+    #include "setSystemMeshDictionaryIO.H"
+    IOdictionary seedDict(dictIO);
+
+    const word cloudName
+    (
+        seedDict.getOrDefault<word>("cloud", fiberCloud::defaultName)
+    );
+    const seedMethod method(seedMethodNames.get("method", seedDict));
+
+    fiberCloud fibers(mesh, cloudName, false);
+
+    if (method == seedMethod::csv)
+    {
+        seedFromCsv(runTime, seedDict, fibers);
+    }
+    else
+    {
+        seedRandomly(runTime, mesh, seedDict, method, fibers);
+    }
+
+    Info<< "Seeded " << fibers.nFibers() << " fibers, " << fibers.size()
         << " segments, total length " << fibers.totalLength() << " m"
         << " into cloud " << cloudName << " at time " << runTime.timeName()
         << nl << endl;
