@@ -43,21 +43,23 @@ Description
       3. After maxAttempts failed trials for one fiber the packing is
          taken as saturated: FatalError stating the fibers placed, the
          volume fraction reached and the attempts (nothing is written).
-    Options that pack denser than plain RSA (which saturates near
-    phi rp ~ 2-3 for random 3-D orientations):
-      - lattice (aligned, randomPlanar, histogram): the fiber axes lie on
-        a hexagonal lattice of lines of spacing d_max parallel to the
-        direction (aligned), or in planes d_max apart normal to the plane
-        normal (planar); RSA then runs along the lines or in the planes.
-      - relaxInterval n: after every n failed trials for a fiber, one
-        Monte Carlo sweep moves every placed fiber by a random
-        translation (uniform in a cube of edge 2 step) and a symmetric
-        random rotation (seedOrientation::perturb, angle ~ 2 step/L),
-        accepted when it passes the same tests. The step adapts to keep
-        the acceptance in [0.3, 0.5]. Hard-rod moves open room for
-        insertion. Moves keep the orientation support (aligned stays
-        aligned) but not its distribution: dense random3D packings of
-        long fibers order (see the eigenvalues of <pp> in the log).
+    Denser than plain RSA (which saturates near phi rp ~ 2 for random 3-D
+    orientations), keyword packing:
+      - lattice (aligned, randomPlanar, histogram): the centre is snapped
+        to a hexagonal lattice of lines of spacing d_max (1 + 1e-9)
+        parallel to the direction (aligned), or to planes that far apart
+        normal to the plane normal (planar); RSA then runs along the lines
+        or in the planes.
+      - relax: RSA until a fiber fails maxAttempts trials; that one and
+        the rest go in overlapping (inside region and mesh, the least
+        overlap of 20 random positions each); then sweeps
+        over the overlapping fibers move each by 0.55 of its overlap push
+        (and rotate it by its overlap torque, within the orientation's
+        support) plus noise, or else randomly, keeping a move when the
+        fiber's overlap energy sum (delta/(a_i + a_j))^2 falls, seen with
+        radii inflated by 2 %; until no overlap is left (FatalError after
+        relaxCoeffs/maxSweeps). The orientation distribution changes
+        somewhat: the log prints the eigenvalues of <pp>.
 
     The cloud is written with the case's writeFormat (ascii or binary):
     v1912's barycentric "coordinates" cannot be written by hand.
@@ -109,8 +111,8 @@ Usage
         orientation    | seedOrientation                        | yes      |
         seed           | seed of the random stream              | no       | 1
         maxAttempts    | failed trials for one fiber before stopping | no  | 100000
-        lattice        | lattice lines/planes (not random3D)    | no       | false
-        relaxInterval  | failed trials between MC sweeps (0: off) | no     | 0
+        packing        | rsa, lattice (not random3D) or relax   | no       | rsa
+        relaxCoeffs/maxSweeps | relax: sweeps before stopping   | no       | 2000
     \endtable
     The same seed and dictionary give the same cloud, bit for bit.
 
@@ -125,6 +127,7 @@ Usage
 #include "seedOrientation.H"
 #include "seedRegion.H"
 #include "fiberPacker.H"
+#include "readChoice.H"
 
 #include <algorithm>
 #include <chrono>
@@ -148,13 +151,13 @@ const Enum<seedMethod> seedMethodNames
 });
 
 
-enum class packingType { rsa, lattice, growth };
+enum class packingType { rsa, lattice, relax };
 
 const Enum<packingType> packingTypeNames
 ({
     { packingType::rsa, "rsa" },
     { packingType::lattice, "lattice" },
-    { packingType::growth, "growth" },
+    { packingType::relax, "relax" },
 });
 
 
@@ -345,7 +348,7 @@ void seedRandomly
     const label maxAttempts =
         dict.getCheckOrDefault<label>("maxAttempts", 100000, labelMinMax::ge(1));
     const packingType packing =
-        packingTypeNames.getOrDefault("packing", dict, packingType::rsa);
+        readChoice(packingTypeNames, dict, "packing", packingType::rsa);
     if
     (
         packing == packingType::lattice
@@ -357,20 +360,12 @@ void seedRandomly
             << " randomPlanar or histogram, not random3D" << nl
             << exit(FatalIOError);
     }
-    const dictionary& growthDict = dict.subOrEmptyDict("growthCoeffs");
-    const bool growth = (packing == packingType::growth);
-    const scalar initialScale =
-        growth
-      ? growthDict.getCheckOrDefault<scalar>
-        (
-            "initialScale", 0.5, scalarMinMax(VSMALL, 1)
-        )
-      : 1;
+    const bool relax = (packing == packingType::relax);
     const label maxSweeps =
-        growth
-      ? growthDict.getCheckOrDefault<label>
+        relax
+      ? dict.subOrEmptyDict("relaxCoeffs").getCheckOrDefault<label>
         (
-            "maxSweeps", 20000, labelMinMax::ge(1)
+            "maxSweeps", 2000, labelMinMax::ge(1)
         )
       : 0;
 
@@ -380,10 +375,9 @@ void seedRandomly
         << orientation.describe().c_str() << nl
         << "seed " << seed << ", maxAttempts " << maxAttempts
         << ", packing " << packingTypeNames[packing];
-    if (growth)
+    if (relax)
     {
-        Info<< " (initialScale " << initialScale << ", maxSweeps "
-            << maxSweeps << ")";
+        Info<< " (maxSweeps " << maxSweeps << ")";
     }
     Info<< nl;
 
@@ -503,66 +497,121 @@ void seedRandomly
     List<point> centre(n, Zero);
     List<vector> dir(n, Zero);
 
-    // The radii are scaled by scale: 1, or growing from initialScale
-    scalar scale = initialScale;
     const auto accepted = [&](const label f, const point& c, const vector& p)
     {
         return
-            region.contains(c, p, L[f], scale*a[f])
-         && packer.fits(f, c, p, scale)
-         && region.insideMesh(c, p, L[f], nSeg[f]);
+            region.contains(c, p, L[f], a[f])
+         && packer.fits(f, c, p)
+         && region.insideMesh(c, p, L[f], a[f], nSeg[f]);
     };
     const auto volumeFraction = [&](const label nPlaced)
     {
         scalar v = 0;
         for (label f = 0; f < nPlaced; ++f)
         {
-            v += fiberVolume(L[f], 2*scale*a[f]);
+            v += fiberVolume(L[f], 2*a[f]);
         }
         return v/region.volume();
     };
 
-    label nSweeps = 0;
+    // RSA; with relax, the fibers from the first that finds no room on
+    // go in overlapping: the least overlap energy of insertTrials
+    // positions inside the region and mesh
+    const label insertTrials = 20;
     long nAttempts = 0;
+    label nRsa = n;
     const label logEvery = max(label(1), n/10);
     for (label f = 0; f < n; ++f)
     {
-        label tries = 0;
-        while (true)
+        if (f >= nRsa)
         {
-            ++nAttempts;
-            ++tries;
-            const vector p(orientation.sample(rng));
-            point c;
-            if (region.sampleCentre(p, L[f], scale*a[f], rng, c))
+            scalar best = GREAT;
+            for (label trial = 0; trial < insertTrials || best == GREAT; ++trial)
             {
-                if (packing == packingType::lattice)
+                ++nAttempts;
+                const vector p(orientation.sample(rng));
+                point c;
+                vector F, T;
+                if
+                (
+                    region.sampleCentre(p, L[f], a[f], rng, c)
+                 && region.contains(c, p, L[f], a[f])
+                 && region.insideMesh(c, p, L[f], a[f], nSeg[f])
+                )
                 {
-                    c = snap(c);
+                    const scalar E = packer.overlap(f, c, p, 1, F, T);
+                    if (E < best)
+                    {
+                        best = E;
+                        centre[f] = c;
+                        dir[f] = p;
+                    }
                 }
-                if (accepted(f, c, p))
+                if (trial >= maxAttempts)
                 {
-                    centre[f] = c;
-                    dir[f] = p;
-                    packer.insert(f, c, p);
-                    break;
+                    FatalErrorInFunction
+                        << "No position inside the region and mesh for"
+                        << " fiber " << f << " (L " << L[f] << ", d "
+                        << 2*a[f] << ") in maxAttempts " << maxAttempts
+                        << " trials" << exit(FatalError);
                 }
             }
-            if (tries >= maxAttempts)
+            packer.insert(f, centre[f], dir[f]);
+        }
+        else
+        {
+            label tries = 0;
+            while (true)
             {
-                FatalErrorInFunction
-                    << "No room for fiber " << f << " (L " << L[f] << ", d "
-                    << 2*a[f] << ") after maxAttempts " << maxAttempts
-                    << " trials: placed " << f << " of " << n << " fibers,"
-                    << " volume fraction reached " << volumeFraction(f)
-                    << (growth ? " at diameter scale " : "")
-                    << (growth ? Foam::name(scale) : word::null)
-                    << " (target " << vTarget/region.volume() << ") after "
-                    << nAttempts << " attempts." << nl
-                    << "The packing is saturated: lower the target, raise"
-                    << " maxAttempts, or use packing lattice (aligned,"
-                    << " planar) or growth (a lower initialScale)." << nl
-                    << "Nothing was written." << exit(FatalError);
+                ++nAttempts;
+                ++tries;
+                const vector p(orientation.sample(rng));
+                point c;
+                if (region.sampleCentre(p, L[f], a[f], rng, c))
+                {
+                    if (packing == packingType::lattice)
+                    {
+                        c = snap(c);
+                    }
+                    if (accepted(f, c, p))
+                    {
+                        centre[f] = c;
+                        dir[f] = p;
+                        packer.insert(f, c, p);
+                        break;
+                    }
+                }
+                if (tries >= maxAttempts && relax)
+                {
+                    nRsa = f;
+                    Info<< "    RSA found no room for fiber " << f
+                        << " after " << maxAttempts << " trials at volume"
+                        << " fraction " << volumeFraction(f) << ": the"
+                        << " remaining " << n - f << " fibers go in"
+                        << " overlapping, then relax" << endl;
+                    break;
+                }
+                if (tries >= maxAttempts)
+                {
+                    FatalErrorInFunction
+                        << "No room for fiber " << f << " (L " << L[f]
+                        << ", d " << 2*a[f] << ") after maxAttempts "
+                        << maxAttempts << " trials: placed " << f << " of "
+                        << n << " fibers, volume fraction reached "
+                        << volumeFraction(f) << " (target "
+                        << vTarget/region.volume() << ") after "
+                        << nAttempts << " attempts." << nl
+                        << "The packing is saturated: lower the target,"
+                        << " raise maxAttempts, or use packing lattice"
+                        << " (aligned, planar) or relax." << nl
+                        << "Nothing was written." << exit(FatalError);
+                }
+            }
+            if (f == nRsa)
+            {
+                // This fiber starts the overlapping ones: put it in again
+                --f;
+                continue;
             }
         }
         if ((f + 1) % logEvery == 0 || f + 1 == n)
@@ -573,77 +622,97 @@ void seedRandomly
         }
     }
 
-    // Growth: Monte Carlo sweeps, each followed by growing the radii
-    // half-way to the largest scale without overlap, until scale = 1
-    scalar step = 0.5*dMax;
-    while (scale < 1)
+    // Relaxation: each overlapping fiber moves by 0.55 of its overlap
+    // push (and rotates by the overlap torque) plus noise, or else by a
+    // random move, kept when its overlap energy falls (zero-temperature
+    // descent of the total overlap energy); until no overlap remains.
+    // The moves see radii inflated by 2 %, so that the descent need not
+    // converge to the last digit: overlaps below 2 % of the inflated
+    // contact distance are no real overlaps
+    const scalar inflate = 1.02;
+    label nSweeps = 0;
+    scalar energy = 0;
+    label nOverlapping = 0;
+    if (relax)
     {
-        if (nSweeps >= maxSweeps)
+        const auto countOverlaps = [&]()
         {
-            FatalErrorInFunction
-                << "The radii reached the scale " << scale << " of d after"
-                << " maxSweeps " << maxSweeps << " sweeps: volume fraction"
-                << " reached " << volumeFraction(n) << " (target "
-                << vTarget/region.volume() << ") with " << n << " fibers"
-                << " after " << nAttempts << " attempts." << nl
-                << "The packing is saturated: lower the target or raise"
-                << " maxSweeps." << nl << "Nothing was written."
-                << exit(FatalError);
-        }
-
-        // One sweep: every fiber a random translation (cube of edge
-        // 2 step) and rotation (perturb, angle ~ 2 step/L), kept if valid
-        label nMoved = 0;
-        for (label f = 0; f < n; ++f)
-        {
-            const vector dx
-            (
-                step*(2*rng.sample01() - 1),
-                step*(2*rng.sample01() - 1),
-                step*(2*rng.sample01() - 1)
-            );
-            const point c(centre[f] + dx);
-            const vector p(orientation.perturb(dir[f], 2*step/L[f], rng));
-            packer.remove(f);
-            if (accepted(f, c, p))
+            energy = 0;
+            nOverlapping = 0;
+            vector F, T;
+            for (label f = 0; f < n; ++f)
             {
-                centre[f] = c;
-                dir[f] = p;
-                ++nMoved;
+                packer.remove(f);
+                const scalar E = packer.overlap(f, centre[f], dir[f], 1, F, T);
+                packer.insert(f, centre[f], dir[f]);
+                energy += 0.5*E;
+                nOverlapping += (E > 0);
             }
-            packer.insert(f, centre[f], dir[f]);
-        }
-        ++nSweeps;
-        const scalar rate = scalar(nMoved)/n;
-        if (rate < 0.3)
+        };
+        countOverlaps();
+        while (nOverlapping > 0)
         {
-            step = max(0.7*step, 1e-6*dMax);
-        }
-        else if (rate > 0.5)
-        {
-            step = min(1.3*step, dMax);
-        }
-
-        scalar sMax = 1;
-        for (label f = 0; f < n; ++f)
-        {
-            sMax = min
-            (
-                sMax,
-                min
-                (
-                    packer.contactRatio(f),
-                    region.wallRatio(centre[f], dir[f], L[f], a[f])
-                )
-            );
-        }
-        scale = (sMax >= 1) ? 1 : scale + 0.5*(sMax - scale);
-
-        if (nSweeps % 100 == 0 || scale == 1)
-        {
-            Info<< "    sweep " << nSweeps << ": diameter scale " << scale
-                << ", volume fraction " << volumeFraction(n)
-                << ", step " << step << ", moves accepted " << rate << endl;
+            if (nSweeps >= maxSweeps)
+            {
+                FatalErrorInFunction
+                    << nOverlapping << " of " << n << " fibers still overlap"
+                    << " after maxSweeps " << maxSweeps << " relaxation"
+                    << " sweeps (overlap energy " << energy << "): the"
+                    << " target volume fraction " << vTarget/region.volume()
+                    << " was not reached. Plain RSA reached "
+                    << volumeFraction(nRsa) << " (" << nRsa << " fibers)"
+                    << " after " << nAttempts << " attempts." << nl
+                    << "Lower the target or raise maxSweeps." << nl
+                    << "Nothing was written." << exit(FatalError);
+            }
+            for (label f = 0; f < n; ++f)
+            {
+                packer.remove(f);
+                vector F, T;
+                const scalar E0 =
+                    packer.overlap(f, centre[f], dir[f], inflate, F, T);
+                if (E0 > 0)
+                {
+                    const scalar h = 0.5*L[f];
+                    for (label trial = 0; trial < 2; ++trial)
+                    {
+                        // The push (first), else a random move of its size
+                        const scalar size = mag(F) + 1e-3*a[f];
+                        point c(centre[f] + 0.1*size*rng.normalVector());
+                        vector p(dir[f]);
+                        if (trial == 0)
+                        {
+                            c += 0.55*F;
+                            p = orientation.rotate(p, (0.55/sqr(h))*T);
+                        }
+                        else
+                        {
+                            p = orientation.perturb(p, size/h, rng);
+                        }
+                        vector F1, T1;
+                        if
+                        (
+                            region.contains(c, p, L[f], a[f])
+                         && packer.overlap(f, c, p, inflate, F1, T1) < E0
+                         && region.insideMesh(c, p, L[f], a[f], nSeg[f])
+                        )
+                        {
+                            centre[f] = c;
+                            dir[f] = p;
+                            break;
+                        }
+                    }
+                }
+                packer.insert(f, centre[f], dir[f]);
+            }
+            ++nSweeps;
+            countOverlaps();
+            if (nSweeps % 20 == 0 || nOverlapping == 0)
+            {
+                Info<< "    relaxation sweep " << nSweeps << ": "
+                    << nOverlapping << " fibers overlap, energy " << energy
+                    << endl;
+            }
         }
     }
     const scalar vPlaced = volumeFraction(n)*region.volume();
@@ -676,9 +745,9 @@ void seedRandomly
     Info<< nl << "Placed " << n << " fibers, volume fraction "
         << vPlaced/region.volume() << " (target "
         << vTarget/region.volume() << "), attempts " << nAttempts;
-    if (growth)
+    if (relax)
     {
-        Info<< ", growth sweeps " << nSweeps;
+        Info<< ", relaxation sweeps " << nSweeps;
     }
     Info<< ", seeding time " << seconds << " s" << nl
         << "Orientation tensor <pp> eigenvalues " << eigenValues(A) << nl;
@@ -709,7 +778,7 @@ int main(int argc, char *argv[])
     (
         seedDict.getOrDefault<word>("cloud", fiberCloud::defaultName)
     );
-    const seedMethod method(seedMethodNames.get("method", seedDict));
+    const seedMethod method(readChoice(seedMethodNames, seedDict, "method"));
 
     fiberCloud fibers(mesh, cloudName, false);
 

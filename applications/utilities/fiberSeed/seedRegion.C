@@ -1,0 +1,298 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "seedRegion.H"
+#include "volMesh.H"
+#include "OStringStream.H"
+#include "MinMax.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::seedRegion::regionType>
+Foam::seedRegion::regionTypeNames
+({
+    { regionType::box, "box" },
+    { regionType::cylinder, "cylinder" },
+    { regionType::cellZone, "cellZone" },
+});
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::seedRegion::seedRegion
+(
+    const fvMesh& mesh,
+    const dictionary& parent,
+    regionType type
+)
+:
+    mesh_(mesh),
+    type_(type),
+    bb_(),
+    p1_(Zero),
+    axis_(0, 0, 1),
+    height_(0),
+    radius_(0),
+    volume_(0)
+{
+    const dictionary& dict =
+        parent.subDict(regionTypeNames[type_] + "Coeffs");
+
+    switch (type_)
+    {
+        case regionType::box:
+        {
+            const point lo(dict.get<point>("min"));
+            const point hi(dict.get<point>("max"));
+            if (!(hi.x() > lo.x() && hi.y() > lo.y() && hi.z() > lo.z()))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "max " << hi << " must exceed min " << lo
+                    << " in every component" << nl << exit(FatalIOError);
+            }
+            bb_ = boundBox(lo, hi);
+            volume_ = bb_.volume();
+            break;
+        }
+        case regionType::cylinder:
+        {
+            p1_ = dict.get<point>("p1");
+            const point p2(dict.get<point>("p2"));
+            radius_ = dict.getCheck<scalar>("radius", scalarMinMax::ge(VSMALL));
+            height_ = mag(p2 - p1_);
+            if (height_ < VSMALL)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "p1 and p2 coincide" << nl << exit(FatalIOError);
+            }
+            axis_ = (p2 - p1_)/height_;
+            // Bounding box of the two end discs
+            vector ext;
+            for (direction i = 0; i < 3; ++i)
+            {
+                ext[i] = radius_*std::sqrt(max(scalar(0), 1 - sqr(axis_[i])));
+            }
+            bb_ = boundBox(min(p1_, p2) - ext, max(p1_, p2) + ext);
+            volume_ = constant::mathematical::pi*sqr(radius_)*height_;
+            break;
+        }
+        case regionType::cellZone:
+        {
+            zoneName_ = dict.get<word>("name");
+            const label zonei = mesh_.cellZones().findZoneID(zoneName_);
+            if (zonei < 0)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "No cellZone " << zoneName_ << " in the mesh; its"
+                    << " cellZones: " << mesh_.cellZones().names() << nl
+                    << exit(FatalIOError);
+            }
+            const labelList& cells = mesh_.cellZones()[zonei];
+            if (cells.empty())
+            {
+                FatalIOErrorInFunction(dict)
+                    << "cellZone " << zoneName_ << " has no cells" << nl
+                    << exit(FatalIOError);
+            }
+            inZone_.setSize(mesh_.nCells(), false);
+            bb_ = boundBox::invertedBox;
+            for (const label celli : cells)
+            {
+                inZone_[celli] = true;
+                volume_ += mesh_.V()[celli];
+                for (const label pointi : mesh_.cellPoints()[celli])
+                {
+                    bb_.add(mesh_.points()[pointi]);
+                }
+            }
+            break;
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::seedRegion::insideCells(const point& x) const
+{
+    const label celli = mesh_.findCell(x);
+    if (celli < 0)
+    {
+        return false;
+    }
+    return type_ != regionType::cellZone || inZone_[celli];
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::seedRegion::sampleCentre
+(
+    const vector& p,
+    const scalar L,
+    const scalar a,
+    seedRandom& rng,
+    point& c
+) const
+{
+    if (type_ == regionType::cylinder)
+    {
+        const scalar halfAxial = a + 0.5*L*mag(p & axis_);
+        const scalar rMax = radius_ - a;
+        if (height_ <= 2*halfAxial || rMax <= 0)
+        {
+            return false;
+        }
+        // A frame (e1, e2) normal to the axis
+        const vector t =
+            (mag(axis_.x()) < 0.9) ? vector(1, 0, 0) : vector(0, 1, 0);
+        vector e1(t - (t & axis_)*axis_);
+        e1 /= mag(e1);
+        const vector e2(axis_ ^ e1);
+
+        const scalar h = rng.uniform(halfAxial, height_ - halfAxial);
+        const scalar r = rMax*std::sqrt(rng.sample01());
+        const scalar phi = constant::mathematical::twoPi*rng.sample01();
+        c = p1_ + h*axis_ + r*(std::cos(phi)*e1 + std::sin(phi)*e2);
+        return true;
+    }
+
+    // box, cellZone: uniform over the (bounding) box shrunk per axis
+    const scalar shrinkA = (type_ == regionType::box) ? a : 0;
+    for (direction i = 0; i < 3; ++i)
+    {
+        const scalar s = shrinkA + 0.5*L*mag(p[i]);
+        const scalar lo = bb_.min()[i] + s;
+        const scalar hi = bb_.max()[i] - s;
+        if (hi < lo)
+        {
+            return false;
+        }
+        c[i] = rng.uniform(lo, hi);
+    }
+    return true;
+}
+
+
+bool Foam::seedRegion::contains
+(
+    const point& c,
+    const vector& p,
+    const scalar L,
+    const scalar a
+) const
+{
+    const point ends[2] = {c - 0.5*L*p, c + 0.5*L*p};
+
+    for (const point& x : ends)
+    {
+        switch (type_)
+        {
+            case regionType::box:
+            {
+                for (direction i = 0; i < 3; ++i)
+                {
+                    if (x[i] < bb_.min()[i] + a || x[i] > bb_.max()[i] - a)
+                    {
+                        return false;
+                    }
+                }
+                break;
+            }
+            case regionType::cylinder:
+            {
+                const vector r(x - p1_);
+                const scalar h = r & axis_;
+                if
+                (
+                    h < a || h > height_ - a
+                 || magSqr(r - h*axis_) > sqr(radius_ - a)
+                )
+                {
+                    return false;
+                }
+                break;
+            }
+            case regionType::cellZone:
+            {
+                if (!bb_.contains(x))
+                {
+                    return false;
+                }
+                break;
+            }
+        }
+    }
+    return true;
+}
+
+
+bool Foam::seedRegion::insideMesh
+(
+    const point& c,
+    const vector& p,
+    const scalar L,
+    const scalar a,
+    const label nSeg
+) const
+{
+    const point ends[2] = {c - 0.5*L*p, c + 0.5*L*p};
+    for (const point& x : ends)
+    {
+        if (!insideCells(x))
+        {
+            return false;
+        }
+        // The zone has no analytic surface: the points a from each end
+        // along +-x, +-y, +-z too (the caps' extremes for a box-shaped zone)
+        if (type_ == regionType::cellZone)
+        {
+            for (direction i = 0; i < 3; ++i)
+            {
+                vector e(Zero);
+                e[i] = a;
+                if (!insideCells(x + e) || !insideCells(x - e))
+                {
+                    return false;
+                }
+            }
+        }
+    }
+    const scalar l = L/nSeg;
+    for (label k = 0; k < nSeg; ++k)
+    {
+        if (!insideCells(c + ((k + 0.5)*l - 0.5*L)*p))
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
+Foam::string Foam::seedRegion::describe() const
+{
+    OStringStream os;
+    os  << "region: " << regionTypeNames[type_];
+    switch (type_)
+    {
+        case regionType::box:
+            os  << " " << bb_.min() << " to " << bb_.max();
+            break;
+        case regionType::cylinder:
+            os  << " from " << p1_ << " to " << (p1_ + height_*axis_)
+                << " radius " << radius_;
+            break;
+        case regionType::cellZone:
+            os  << " " << zoneName_ << ", bounding box " << bb_.min()
+                << " to " << bb_.max();
+            break;
+    }
+    os  << ", volume " << volume_ << " m^3";
+    return os.str();
+}
+
+
+// ************************************************************************* //

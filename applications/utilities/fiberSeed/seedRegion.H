@@ -1,0 +1,148 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::seedRegion
+
+Description
+    The region that fiberSeed fills (method box, cylinder or cellZone) and
+    the containment rules for a straight fiber (capsule of axis length L,
+    radius a, centre c, direction p, ends c -+ (L/2) p):
+      - box:      the whole capsule inside [min, max]: both axis ends at
+                  least a from every face (exact: the box is convex)
+      - cylinder: the whole capsule inside the cylinder from p1 to p2 of
+                  radius: both axis ends at least a from the mantle and
+                  from the end discs (exact: the cylinder is convex)
+      - cellZone: both axis ends, the six points at distance a from
+                  each end along +-x, +-y, +-z, and every segment centre in
+                  a cell of the zone: exact for a zone that is a box aligned
+                  with the axes; other zones can let the capsule surface
+                  stick out by up to a (1 - 1/sqrt(3)) through a flat face,
+                  or more where the axis cuts a re-entrant corner
+    and, for every method, both axis ends and every segment centre inside
+    a cell of the mesh (the cloud needs the centres; the ends keep the
+    fiber within the mesh). The region volume is the geometric one (box,
+    cylinder) or the sum of the zone's cell volumes.
+
+    sampleCentre() draws the centre for a given direction uniformly over
+    the box (or bounding box) shrunk by a + (L/2)|p_i| per axis, i.e. over
+    the centres that can contain the fiber (box: exactly those), so that
+    the orientation distribution is not biased by the walls when space is
+    free; the cylinder draws uniformly in the cylinder shrunk by a and
+    along the axis by a + (L/2)|p.axis|.
+
+Usage
+    \verbatim
+    method          box;
+    boxCoeffs       { min (0 0 0); max (1e-3 1e-3 1e-3); }
+
+    method          cylinder;
+    cylinderCoeffs  { p1 (0 0 0); p2 (0 0 1e-3); radius 5e-4; }
+
+    method          cellZone;
+    cellZoneCoeffs  { name fiberZone; }
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef seedRegion_H
+#define seedRegion_H
+
+#include "fvMesh.H"
+#include "Enum.H"
+#include "boundBox.H"
+#include "seedRandom.H"
+
+namespace Foam
+{
+
+class seedRegion
+{
+public:
+
+    enum class regionType { box, cylinder, cellZone };
+
+    static const Enum<regionType> regionTypeNames;
+
+private:
+
+    const fvMesh& mesh_;
+
+    regionType type_;
+
+    //- Bounding box (box: the box itself)
+    boundBox bb_;
+
+    //- cylinder: start, unit axis, length, radius
+    point p1_;
+    vector axis_;
+    scalar height_;
+    scalar radius_;
+
+    //- cellZone: its name, and per mesh cell whether it is in it
+    word zoneName_;
+    boolList inZone_;
+
+    scalar volume_;
+
+    //- A point inside a cell of the mesh (and of the zone)
+    bool insideCells(const point& x) const;
+
+public:
+
+    //- Read <method>Coeffs of dict
+    seedRegion(const fvMesh& mesh, const dictionary& dict, regionType type);
+
+    const boundBox& bounds() const
+    {
+        return bb_;
+    }
+
+    scalar volume() const
+    {
+        return volume_;
+    }
+
+    //- A centre for a fiber of direction p, length L, radius a (false if
+    //  no centre can hold it)
+    bool sampleCentre
+    (
+        const vector& p,
+        const scalar L,
+        const scalar a,
+        seedRandom& rng,
+        point& c
+    ) const;
+
+    //- Whether the fiber lies inside the region (cheap: box and cylinder
+    //  exact, cellZone its bounding box)
+    bool contains
+    (
+        const point& c,
+        const vector& p,
+        const scalar L,
+        const scalar a
+    ) const;
+
+    //- Whether its axis ends and its nSeg segment centres lie in cells of
+    //  the mesh (cellZone: of the zone, also the points a from the ends
+    //  along the axes): octree searches, call last
+    bool insideMesh
+    (
+        const point& c,
+        const vector& p,
+        const scalar L,
+        const scalar a,
+        const label nSeg
+    ) const;
+
+    //- A one-line description for the log
+    string describe() const;
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
