@@ -19,8 +19,9 @@ Description
     (fiberCore), moves the segments and writes the cloud at write times.
     The time step is the case's deltaT.
 
-    Not in this build: fiber-fiber contact, wall interaction, breakage and
-    parallel runs.
+    Contact, walls, friction and breakage are sub-models of the cloud
+    (fiberCloud.H). Not in this build: parallel runs ("-parallel" stops
+    with a message saying so).
 
 Usage
     fiberFoam [-case dir]
@@ -39,7 +40,22 @@ int main(int argc, char *argv[])
         "Fibers (chains of rigid segments) in a given flow."
     );
     // The segments of one chain must be solved together; until the gather
-    // over processors exists, a parallel run would be silently wrong
+    // over processors exists, a parallel run would be silently wrong. Stop
+    // with an explicit message (before MPI starts, so that a plain
+    // "fiberFoam -parallel" and "mpirun -np N fiberFoam -parallel" say the
+    // same), rather than argList::noParallel()'s generic "invalid option"
+    for (int argi = 1; argi < argc; ++argi)
+    {
+        if (std::string(argv[argi]) == "-parallel")
+        {
+            FatalErrorInFunction
+                << "fiberFoam: parallel runs are not supported yet (the"
+                << " segments of a fiber must be solved together and the"
+                << " gather of fibers across processors is not built)." << nl
+                << "    Run fiberFoam serially on the undecomposed case."
+                << exit(FatalError);
+        }
+    }
     argList::noParallel();
 
     #include "setRootCase.H"

@@ -11,8 +11,16 @@
 #include "flowProviderModel.H"
 #include "integratorModel.H"
 #include "bendingModel.H"
+#include "contactModel.H"
+#include "frictionModel.H"
+#include "wallModel.H"
+#include "breakageModel.H"
 #include "state/FiberSet.H"
 #include "integrate/FiberStepper.H"
+#include "breakage/HingeBreakage.H"
+#include "contact/WallContact.H"
+#include "geometry/ClosestPoints.H"
+#include "neighbour/VerletList.H"
 #include "periodicShifts.H"
 #include <algorithm>
 #include <map>
@@ -20,6 +28,18 @@
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 const Foam::word Foam::fiberCloud::defaultName("fiberCloud");
+
+
+//- The core objects of contact and breakage, and their workspace
+struct Foam::fiberCloud::coreWork
+{
+    fiberCore::ContactParameters par;
+    std::unique_ptr<fiberCore::VerletList> verlet;
+    std::unique_ptr<fiberCore::HingeBreakage> breakage;
+    fiberCore::SegmentLoads loads;
+    std::vector<fiberCore::Segment> segments;
+    std::vector<fiberCore::SegmentId> ids;
+};
 
 
 namespace
@@ -69,6 +89,18 @@ void Foam::fiberCloud::readProperties()
     flowProvider_ = flowProviderModel::New(dict, mesh_, rho_);
     integrator_ = integratorModel::New(dict);
     bending_ = bendingModel::New(dict);
+    contact_ = contactModel::New(dict, rho_);
+    friction_ = frictionModel::New(dict);
+    wall_ = wallModel::New(dict, mesh_);
+    breakage_ = breakageModel::New(dict);
+    if (!contact_->active() && (friction_->active() || wall_->active()))
+    {
+        FatalIOErrorInFunction(dict)
+            << (friction_->active() ? "friction" : "wall")
+            << " acts through the contact law: it needs an active contact"
+            << " model (contact { model excludedVolume; ... })"
+            << exit(FatalIOError);
+    }
 
     logInterval_ =
         dict.getCheckOrDefault<label>("logInterval", 100, labelMinMax::ge(1));
@@ -91,6 +123,104 @@ void Foam::fiberCloud::readProperties()
 }
 
 
+void Foam::fiberCloud::readState()
+{
+    IOobject io
+    (
+        "fiberCloudState",
+        mesh_.time().timeName(),
+        "uniform"/cloud::prefix/name(),
+        mesh_,
+        IOobject::READ_IF_PRESENT,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (io.typeHeaderOk<IOdictionary>(true))
+    {
+        IOdictionary state(io);
+        totalSteps_ = state.get<label>("totalSteps");
+        nextFiberId_ = state.get<label>("nextFiberId");
+        nBroken_ = state.get<label>("nBroken");
+        nRemoved_ = state.get<label>("nRemoved");
+        lRef_ = state.get<scalar>("lRef");
+        Info<< "fiberCloud " << name() << ": restart state from "
+            << state.objectPath() << ": step " << totalSteps_
+            << ", next fiber id " << nextFiberId_ << nl << endl;
+    }
+}
+
+
+void Foam::fiberCloud::startModels()
+{
+    coreWork& cw = *work_;
+    cw.breakage.reset(new fiberCore::HingeBreakage(breakage_->period()));
+    if (!contact_->active() || fibers_->nSegments() == 0)
+    {
+        // (an empty cloud never gains fibers: no neighbour list needed)
+        return;
+    }
+
+    const fiberCore::FiberSet& all = *fibers_;
+    scalar aMax = 0;
+    scalar lMax = 0;
+    scalar lMin = GREAT;
+    for (int f = 0; f < all.nFibers(); ++f)
+    {
+        aMax = max(aMax, 0.5*all.material[f].d);
+    }
+    for (const double l : all.l)
+    {
+        lMax = max(lMax, l);
+        lMin = min(lMin, l);
+    }
+    if (lRef_ <= 0)
+    {
+        lRef_ = lMax;
+    }
+    cw.par = contact_->parameters(lRef_);
+    friction_->set(cw.par, contact_->shearRateRef(), lRef_);
+    const scalar cutoff = cw.par.ev.cutoffDistance(aMax, aMax, aMax);
+    const label nEx = contact_->nExcluded() > 0
+        ? contact_->nExcluded() : (lMin < cutoff ? 2 : 1);
+
+    // Periodic axes from the cyclic translations (axis-aligned only)
+    fiberCore::PeriodicBox box;
+    for (const vector& s : shifts_)
+    {
+        const direction k = findMax(cmptMag(s));
+        if (mag(s) - mag(s[k]) > 1e-9*mag(s))
+        {
+            FatalErrorInFunction
+                << "Cloud " << name() << ": contacts across the cyclic"
+                << " translation " << s << " (not along an axis) are not"
+                << " supported" << exit(FatalError);
+        }
+        box.periodic[k] = true;
+        box.length[k] = mag(s);
+    }
+    try
+    {
+        cw.verlet.reset
+        (
+            new fiberCore::VerletList(cutoff, contact_->skin(aMax), box, nEx)
+        );
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "Cloud " << name() << ": " << e.what() << exit(FatalError);
+    }
+    Info<< "fiberCloud " << name() << ": contact Aev " << cw.par.ev.Aev
+        << " N, Bev " << cw.par.ev.Bev << ", cutoff " << cw.par.ev.hCut
+        << " (axis distance " << cutoff << " m), skin "
+        << contact_->skin(aMax) << " m, nExcluded " << nEx << ", lRef "
+        << lRef_ << " m, mu " << cw.par.mu << ", epsV " << cw.par.epsV
+        << " m/s; overlap at 10 Aev: "
+        << cw.par.ev.overlapUnderLoad(10*cw.par.ev.Aev, aMax) << " m" << nl
+        << endl;
+}
+
+
 void Foam::fiberCloud::gather()
 {
     // Group by fiberId (std::map: fibers in id order, deterministic)
@@ -101,8 +231,9 @@ void Foam::fiberCloud::gather()
     }
 
     auto fs = std::make_unique<fiberCore::FiberSet>();
-    chains_.clear();
-    chains_.reserve(byId.size());
+    segs_.clear();
+    family_.clear();
+    familyIndex_.clear();
     std::vector<fiberCore::Vector3> dirs;
     std::vector<double> lengths;
     for (auto& entry : byId)
@@ -143,45 +274,159 @@ void Foam::fiberCloud::gather()
             lengths.push_back(s.length());
         }
 
+        // The first hinge from the first segment whose particle sits at
+        // its centre (a segment parked on an outlet or wall face does not)
+        label ref = 0;
+        while (ref < label(chain.size()) && chain[ref]->status() >= statusOutlet)
+        {
+            ++ref;
+        }
+        if (ref == label(chain.size()))
+        {
+            ref = 0;
+        }
+        fiberCore::Vector3 x0 = toEigen(chain[ref]->startHinge());
+        for (label i = ref - 1; i >= 0; --i)
+        {
+            x0 -= lengths[i]*dirs[i].normalized();
+        }
+
         fiberCore::FiberMaterial m;
         m.d = d;
         m.E = E_;
         m.sigmaU = sigmaU_;
-        fs->addFiber
-        (
-            toEigen(chain[0]->startHinge()), dirs, lengths, m, entry.first
-        );
-        chains_.push_back(chain);
+        const int f = fs->addFiber(x0, dirs, lengths, m, entry.first);
+
+        // Rates and AB2 history from the particles (written at write times:
+        // a restart continues exactly)
+        const int k0 = fs->segBegin(f);
+        for (label i = 0; i < label(chain.size()); ++i)
+        {
+            const fiberSegment& s = *chain[i];
+            fs->v[k0 + i] = toEigen(s.v());
+            fs->w[k0 + i] = toEigen(s.w());
+            fs->vHist[k0 + i] = toEigen(s.vHist());
+            fs->wHist[k0 + i] = toEigen(s.wHist());
+            segs_.push_back(chain[i]);
+            family_.push_back(s.family());
+            familyIndex_.push_back(s.familyIndex());
+        }
+        fs->hasHistory[f] = chain[0]->hasHistory() ? 1 : 0;
+    }
+    fs->nextId = std::max(fs->nextId, long(nextFiberId_));
+    fibers_ = std::move(fs);
+}
+
+
+void Foam::fiberCloud::updateFamilies()
+{
+    // Fibers born from one split keep the pre-split fiber as their contact
+    // "family" (SegmentId: family id, index in the pre-split fiber), so the
+    // two new ends stay excluded like the hinge neighbours they were. The
+    // family ends when, for every cut hinge, the segments on either side
+    // are farther apart than the contact cut-off.
+    const fiberCore::FiberSet& all = *fibers_;
+    std::map<label, std::vector<int>> members;
+    for (int f = 0; f < all.nFibers(); ++f)
+    {
+        const label fam = family_[all.segBegin(f)];
+        if (fam >= 0)
+        {
+            members[fam].push_back(f);
+        }
+    }
+    for (const auto& entry : members)
+    {
+        bool apart = true;
+        for (const int f : entry.second)
+        {
+            const int kLast = all.segBegin(f + 1) - 1;
+            for (const int g : entry.second)
+            {
+                const int kFirst = all.segBegin(g);
+                if (familyIndex_[kFirst] != familyIndex_[kLast] + 1)
+                {
+                    continue;
+                }
+                const fiberCore::Segment A = all.segment(f, kLast);
+                const fiberCore::Segment B = all.segment(g, kFirst);
+                const fiberCore::ClosestPoints c = fiberCore::closestPoints(A, B);
+                const double a = 0.5*all.material[f].d;
+                if (c.G.norm() < work_->par.ev.cutoffDistance(a, a, a))
+                {
+                    apart = false;
+                }
+            }
+        }
+        if (apart)
+        {
+            for (const int f : entry.second)
+            {
+                for (int k = all.segBegin(f); k < all.segBegin(f + 1); ++k)
+                {
+                    family_[k] = -1;
+                    familyIndex_[k] = k - all.segBegin(f);
+                }
+            }
+        }
+    }
+}
+
+
+void Foam::fiberCloud::contactLoads()
+{
+    const fiberCore::FiberSet& all = *fibers_;
+    coreWork& cw = *work_;
+    nContacts_ = 0;
+    nWallContacts_ = 0;
+
+    updateFamilies();
+    all.toSegments(cw.segments);
+    cw.ids.resize(all.nSegments());
+    for (int f = 0; f < all.nFibers(); ++f)
+    {
+        for (int k = all.segBegin(f); k < all.segBegin(f + 1); ++k)
+        {
+            cw.ids[k] = family_[k] >= 0
+              ? fiberCore::SegmentId{int(family_[k]), int(familyIndex_[k])}
+              : fiberCore::SegmentId{int(all.id[f]), k - all.segBegin(f)};
+        }
+    }
+    try
+    {
+        cw.verlet->update(cw.segments, cw.ids);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "Cloud " << name() << ": " << e.what() << exit(FatalError);
     }
 
-    // Carry the rates and the AB2 history over when the fibers are the
-    // same as in the last gather
-    bool same = fibers_ && fibers_->nFibers() == fs->nFibers();
-    for (int f = 0; same && f < fs->nFibers(); ++f)
+    cw.loads.reset(all.nSegments());
+    static const std::vector<fiberCore::Vector3> atRest;
+    const bool fr = friction_->active();
+    nContacts_ = fiberCore::addContactLoads
+    (
+        cw.segments, fr ? all.v : atRest, fr ? all.w : atRest,
+        cw.verlet->pairs(), cw.par, cw.loads
+    );
+    if (wall_->active())
     {
-        same = fibers_->id[f] == fs->id[f]
-            && fibers_->nSegments(f) == fs->nSegments(f);
+        static const std::vector<fiberCore::Segment> noEdges;
+        nWallContacts_ = fiberCore::addWallLoads
+        (
+            cw.segments, fr ? all.v : atRest, fr ? all.w : atRest,
+            wall_->planes(), noEdges, cw.par, cw.loads
+        );
     }
-    if (same)
-    {
-        fs->v = fibers_->v;
-        fs->w = fibers_->w;
-        fs->vHist = fibers_->vHist;
-        fs->wHist = fibers_->wHist;
-        fs->hasHistory = fibers_->hasHistory;
-    }
-    else if (fibers_)
-    {
-        Info<< "fiberCloud " << name() << ": the fibers changed, the"
-            << " integration history starts afresh" << endl;
-    }
-    fibers_ = std::move(fs);
 }
 
 
 void Foam::fiberCloud::step(const scalar t0, const scalar dt)
 {
     fiberCore::FiberSet& all = *fibers_;
+    const fiberCore::SegmentLoads* loads =
+        contact_->active() && work_->verlet ? &work_->loads : nullptr;
 
     for (int f = 0; f < all.nFibers(); ++f)
     {
@@ -189,31 +434,22 @@ void Foam::fiberCloud::step(const scalar t0, const scalar dt)
         const int k0 = all.segBegin(f);
         const int h0 = all.hingeBegin(f);
 
-        // One fiber at a time, so that the flow provider's point location
-        // starts at this fiber's cell
-        fiberCore::FiberSet one;
-        one.addFiber
-        (
-            all.x[h0],
-            std::vector<fiberCore::Vector3>(&all.p[k0], &all.p[k0] + N),
-            std::vector<double>(&all.l[k0], &all.l[k0] + N),
-            all.material[f],
-            all.id[f]
-        );
-        std::copy_n(&all.v[k0], N, one.v.begin());
-        std::copy_n(&all.w[k0], N, one.w.begin());
-        std::copy_n(&all.vHist[k0], N, one.vHist.begin());
-        std::copy_n(&all.wHist[k0], N, one.wHist.begin());
-        one.hasHistory[0] = all.hasHistory[f];
-
-        flowProvider_->setSeedCell(chains_[f][0]->cell());
+        // The flow provider's point location starts at this fiber's cell;
+        // per-segment interpolation (cellCentreGradient) uses all its cells
+        labelList cells(N);
+        forAll(cells, i)
+        {
+            cells[i] = segs_[k0 + i]->cell();
+        }
+        flowProvider_->setFiber(cells, &all.x[h0], &all.p[k0], &all.l[k0]);
         const fiberCore::SolveStatus st =
-            stepper_->step(one, *flowProvider_, t0, dt);
+            stepper_->stepFiber(all, f, *flowProvider_, t0, dt, loads);
 
         bool finite = st.ok();
         for (int i = 0; finite && i <= N; ++i)
         {
-            finite = one.x[i].allFinite() && (i == N || one.p[i].allFinite());
+            finite = all.x[h0 + i].allFinite()
+                && (i == N || all.p[k0 + i].allFinite());
         }
         if (!finite)
         {
@@ -246,17 +482,55 @@ void Foam::fiberCloud::step(const scalar t0, const scalar dt)
                     << "deltaT " << dt << " too large for the bending"
                     << " stiffness E " << E_ << " (use implicit bending),"
                     << " or a non-finite flow sample (flowProvider)";
+                if (contact_->active())
+                {
+                    FatalError
+                        << ", or for the contact stiffness (Bev, Aev:"
+                        << " shearRateRef dt < 2 a/(Bev l))";
+                }
             }
             FatalError << exit(FatalError);
         }
+    }
+}
 
-        std::copy_n(one.x.begin(), N + 1, &all.x[h0]);
-        std::copy_n(one.p.begin(), N, &all.p[k0]);
-        std::copy_n(one.v.begin(), N, &all.v[k0]);
-        std::copy_n(one.w.begin(), N, &all.w[k0]);
-        std::copy_n(one.vHist.begin(), N, &all.vHist[k0]);
-        std::copy_n(one.wHist.begin(), N, &all.wHist[k0]);
-        all.hasHistory[f] = one.hasHistory[0];
+
+void Foam::fiberCloud::breakFibers()
+{
+    fiberCore::FiberSet& all = *fibers_;
+    const long firstNew = all.nextId;
+
+    // The family each segment joins if its fiber is cut now
+    std::vector<label> fam(family_), famIndex(familyIndex_);
+    for (int f = 0; f < all.nFibers(); ++f)
+    {
+        for (int k = all.segBegin(f); k < all.segBegin(f + 1); ++k)
+        {
+            if (fam[k] < 0)
+            {
+                fam[k] = all.id[f];
+                famIndex[k] = k - all.segBegin(f);
+            }
+        }
+    }
+
+    const int cuts = work_->breakage->check(all, totalSteps_);
+    nextFiberId_ = all.nextId;
+    if (cuts == 0)
+    {
+        return;
+    }
+    nBroken_ += cuts;
+    for (int f = 0; f < all.nFibers(); ++f)
+    {
+        if (all.id[f] >= firstNew && contact_->active())
+        {
+            for (int k = all.segBegin(f); k < all.segBegin(f + 1); ++k)
+            {
+                family_[k] = fam[k];
+                familyIndex_[k] = famIndex[k];
+            }
+        }
     }
 }
 
@@ -264,21 +538,45 @@ void Foam::fiberCloud::step(const scalar t0, const scalar dt)
 void Foam::fiberCloud::scatter(const scalar t)
 {
     const fiberCore::FiberSet& all = *fibers_;
+    const Vector<label>& D = mesh_.solutionD();
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
 
+    std::vector<fiberSegment*> removed;
     for (int f = 0; f < all.nFibers(); ++f)
     {
         const int k0 = all.segBegin(f);
         const int h0 = all.hingeBegin(f);
-        const std::vector<fiberSegment*>& chain = chains_[f];
-        for (label i = 0; i < label(chain.size()); ++i)
+        const int N = all.nSegments(f);
+        bool allOut = true;
+        for (label i = 0; i < N; ++i)
         {
-            fiberSegment& s = *chain[i];
-            const vector p(toFoam(all.p[k0 + i]));
-            const point c
-            (
-                toFoam(all.x[h0 + i]) + 0.5*all.l[k0 + i]*p
-            );
+            const int k = k0 + i;
+            fiberSegment& s = *segs_[k];
+            const vector p(toFoam(all.p[k]));
+            point c(toFoam(all.x[h0 + i]) + 0.5*all.l[k]*p);
+
+            // 2-D (one cell thick, empty patches): the centre stays in the
+            // mesh's plane
+            for (direction cmpt = 0; cmpt < vector::nComponents; ++cmpt)
+            {
+                if (D[cmpt] == -1)
+                {
+                    c[cmpt] = s.position()[cmpt];
+                }
+            }
+
+            s.fiberId() = all.id[f];
+            s.segmentIndex() = i;
             s.direction() = p;
+            s.v() = toFoam(all.v[k]);
+            s.w() = toFoam(all.w[k]);
+            s.vHist() = toFoam(all.vHist[k]);
+            s.wHist() = toFoam(all.wHist[k]);
+            s.hasHistory() = all.hasHistory[f];
+            s.family() = family_[k];
+            s.familyIndex() = familyIndex_[k];
+            s.hingeAngle() = i == 0 ? 0 : all.hingeAngle(f, i);
+            s.status() = family_[k] >= 0 ? statusInFamily : statusActive;
 
             // Through the internal faces to the new centre
             s.track(c - s.position(), 0);
@@ -301,20 +599,35 @@ void Foam::fiberCloud::scatter(const scalar t)
                     celli = mesh_.findCell(c + shift);
                     target = c + shift;
                 }
-                if (celli < 0)
+                if (celli >= 0)
                 {
-                    FatalErrorInFunction
-                        << "Segment " << i << " of fiber " << all.id[f]
-                        << " of cloud " << name() << " left the mesh at time "
-                        << t << ": centre " << c << nl
-                        << "Walls do not act on fibers in this build: keep"
-                        << " the fibers away from the walls" << nl
-                        << exit(FatalError);
+                    s.relocate(target, celli);
                 }
-                s.relocate(target, celli);
+                else
+                {
+                    // Outside: parked on the face where it stopped. Beyond
+                    // an outlet (a "patch") the fiber leaves once all its
+                    // segments are out; beyond any other boundary (a wall
+                    // the contact did not hold) it is kept
+                    const label patchi = pbm.whichPatch(s.face());
+                    const bool outlet =
+                        patchi >= 0 && pbm[patchi].type() == polyPatch::typeName;
+                    s.status() = outlet ? statusOutlet : statusBeyondWall;
+                }
             }
+            allOut = allOut && s.status() == statusOutlet;
+        }
+        if (allOut)
+        {
+            removed.insert(removed.end(), &segs_[k0], &segs_[k0] + N);
+            ++nRemoved_;
         }
     }
+    for (fiberSegment* s : removed)
+    {
+        deleteParticle(*s);
+    }
+    segs_.clear();
 }
 
 
@@ -407,6 +720,13 @@ Foam::fiberCloud::fiberCloud
     logInterval_(100),
     orientationInterval_(0),
     nSteps_(0),
+    totalSteps_(0),
+    nextFiberId_(0),
+    nBroken_(0),
+    nRemoved_(0),
+    lRef_(0),
+    nContacts_(0),
+    nWallContacts_(0),
     lastLog_(std::chrono::steady_clock::now())
 {
     if (readFields)
@@ -421,7 +741,9 @@ Foam::fiberCloud::fiberCloud
 
     if (dynamics)
     {
+        work_.reset(new coreWork());
         readProperties();
+        readState();
         shifts_ = periodicShifts(mesh_);
         if (shifts_.size())
         {
@@ -508,15 +830,40 @@ void Foam::fiberCloud::evolve()
     const Time& runTime = mesh_.time();
     const scalar dt = runTime.deltaTValue();
     const scalar t0 = runTime.value() - dt;
+    ++totalSteps_;
 
     gather();
-    if (nSteps_ == 0 && orientationInterval_ > 0)
+    if (nSteps_ == 0)
     {
-        writeOrientations(t0);
+        startModels();
+        if (orientationInterval_ > 0)
+        {
+            writeOrientations(t0);
+        }
+    }
+    if (contact_->active() && work_->verlet)
+    {
+        contactLoads();
     }
     step(t0, dt);
+    if (breakage_->active())
+    {
+        breakFibers();
+    }
+    const label nFibersNow = fibers_->nFibers();
+    const label nSegmentsNow = fibers_->nSegments();
+    const scalar maxAngle = maxHingeAngle();
+    const label removedBefore = nRemoved_;
     scatter(runTime.value());
     ++nSteps_;
+
+    // The next step after a write rebuilds the neighbour list, as a
+    // restart from this time does: both then sum the contact forces in
+    // the same order (bit-for-bit restarts)
+    if (runTime.writeTime() && work_->verlet)
+    {
+        work_->verlet->requestRebuild();
+    }
 
     if (orientationInterval_ > 0 && nSteps_ % orientationInterval_ == 0)
     {
@@ -529,11 +876,30 @@ void Foam::fiberCloud::evolve()
             std::chrono::duration<double>(now - lastLog_).count()
            /logInterval_;
         lastLog_ = now;
+        const scalar left =
+            wall*max(0, runTime.endTime().value() - runTime.value())/dt;
         Info<< "fiberCloud " << name() << ": time " << runTime.timeName()
-            << ", fibers " << fibers_->nFibers()
-            << ", segments " << fibers_->nSegments()
-            << ", max hinge angle " << maxHingeAngle() << " rad"
-            << ", wall time per step " << wall << " s";
+            << ", fibers " << nFibersNow - (nRemoved_ - removedBefore)
+            << ", segments " << nSegmentsNow
+            << ", contacts " << nContacts_;
+        if (wall_->active())
+        {
+            Info<< " (+ " << nWallContacts_ << " wall)";
+        }
+        if (work_->verlet)
+        {
+            Info<< " (neighbour-list builds " << work_->verlet->nBuilds()
+                << ")";
+        }
+        Info<< ", broken hinges " << nBroken_
+            << ", max hinge angle " << maxAngle << " rad"
+            << ", wall time per step " << wall << " s ("
+            << (wall > 0 ? nSegmentsNow/wall : 0) << " segment-steps/s)"
+            << ", estimated time left " << left << " s";
+        if (nRemoved_)
+        {
+            Info<< ", fibers left through outlets " << nRemoved_;
+        }
         if (flowProvider_->nOutside())
         {
             Info<< ", flow samples outside the domain so far "
@@ -541,6 +907,46 @@ void Foam::fiberCloud::evolve()
         }
         Info<< endl;
     }
+}
+
+
+void Foam::fiberCloud::writeFields() const
+{
+    Cloud<fiberSegment>::writeFields();
+    if (!stepper_)
+    {
+        return;
+    }
+
+    // Counters a restart needs (uniform/lagrangian/<cloud>/fiberCloudState),
+    // written with full precision
+    IOdictionary state
+    (
+        IOobject
+        (
+            "fiberCloudState",
+            mesh_.time().timeName(),
+            "uniform"/cloud::prefix/name(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    state.add("totalSteps", totalSteps_);
+    state.add("nextFiberId", nextFiberId_);
+    state.add("nBroken", nBroken_);
+    state.add("nRemoved", nRemoved_);
+    state.add("lRef", lRef_);
+    const unsigned prec = IOstream::defaultPrecision(17);
+    state.regIOobject::writeObject
+    (
+        IOstream::ASCII,
+        IOstream::currentVersion,
+        mesh_.time().writeCompression(),
+        true
+    );
+    IOstream::defaultPrecision(prec);
 }
 
 

@@ -19,23 +19,54 @@ Description
          segmentIndex into a fiberCore::FiberSet; a fiber's first hinge is
          x_0 = c_0 - (l_0/2) p_0, the others are rebuilt from it
          (x_{i+1} = x_i + l_i p_i), so the chain is consistent whatever
-         roundoff the particle positions carry. The AB2 history is kept
-         in memory across steps (a restart starts with one Euler step);
-      2. step: per fiber, the flow provider is seeded with the cell of the
-         fiber's first segment and fiberCore::FiberStepper advances it;
-         a failed solve or a non-finite state stops the run
-         (FatalError naming the fiber, the time and the suspect
-         parameter);
-      3. scatter: each particle is tracked to its segment's new centre
+         roundoff the particle positions carry (a segment parked on a
+         boundary face, status >= 2, is skipped: the first hinge then
+         comes from the first segment at its centre). The rates and the
+         AB2 history are particle fields (written: a restart continues
+         exactly);
+      2. contacts (contact model active): fiberCore::VerletList over all
+         segments, addContactLoads (+ addWallLoads with the wall model,
+         friction with the friction model) into one SegmentLoads;
+      3. step: per fiber, the flow provider is seeded with the cell of the
+         fiber's first segment and fiberCore::FiberStepper::stepFiber
+         advances it in place with the loads; a failed solve or a
+         non-finite state stops the run (FatalError naming the fiber, the
+         time and the suspect parameter);
+      4. breakage (breakage model active): fiberCore::HingeBreakage on the
+         steps that are multiples of breakagePeriod (counted from the
+         start of the simulation); the pieces get new unique ids and stay
+         a contact "family" until their cut ends separate (below);
+      5. scatter: each particle is tracked to its segment's new centre
          (particle::track through the internal faces; a segment that
          stops on a boundary face short of its centre is relocated by an
          octree search, shifted back into the mesh across a translational
          cyclic pair when it left through one: see periodicShifts.H) and
          takes its new direction. The chains stay unwrapped: a fiber
          across a periodic boundary keeps its continuous hinges, its
-         particles lie on both sides.
-    Not yet in this build: contact, wall interaction, breakage, parallel
-    runs (fiberFoam is serial).
+         particles lie on both sides. A centre outside the mesh parks the
+         particle on the boundary face where it stopped: status 2 beyond a
+         "patch" (outlet), 3 beyond any other boundary (a wall the contact
+         did not hold; kept). A fiber whose segments are all beyond outlets
+         is removed, counted and logged. In a 2-D mesh (empty patches) the
+         centres keep their out-of-plane coordinate;
+      6. log: every logInterval steps time, fibers, segments, contacts
+         (and neighbour-list builds so far), broken hinges, max hinge angle, wall time per step (and
+         segment-steps/s), estimated time left.
+
+    Split families: the two new ends of a split touch at the old hinge.
+    Both pieces keep the pre-split fiber id as "family" and their segment
+    index in it, and the neighbour search sees them as that one fiber, so
+    the pair across the cut stays excluded like the hinge neighbours it
+    was; the family ends once every cut pair is farther apart than the
+    contact cut-off.
+
+    Restart: every field and counter the step depends on is written (the
+    particle fields v, w, vHist, wHist, hasHistory, family, familyIndex,
+    status and uniform/lagrangian/<cloud>/fiberCloudState: totalSteps,
+    nextFiberId, nBroken, nRemoved, lRef); the neighbour list is rebuilt
+    on the first step and on the step after every write, so a restart from
+    a binary write reproduces the uninterrupted run bit for bit. Not in
+    this build: parallel runs (fiberFoam -parallel stops with a message).
 
 Usage
     constant/fiberCloudProperties:
@@ -58,6 +89,18 @@ Usage
         model       linearHinge;
         linearHingeCoeffs { implicit true; }
     }
+    contact                     // optional: none | excludedVolume
+    {
+        model       excludedVolume;
+        excludedVolumeCoeffs { nu 1; shearRateRef 1; }
+    }
+    friction { model coulomb; coulombCoeffs { mu 0.3; } }   // optional
+    wall     { model wallPlanes; }                          // optional
+    breakage                    // optional: none | criticalAngle
+    {
+        model       criticalAngle;
+        criticalAngleCoeffs { breakagePeriod 1; }
+    }
     logInterval         100;    // progress line every 100 steps
     orientationInterval 10;     // postProcessing/<cloudName>/<startTime>/orientations.dat
     \endverbatim
@@ -71,6 +114,10 @@ Usage
         flowProvider  | flowProviderModel (analytic frozen)  | yes      |
         integrator    | integratorModel (euler adamsBashforth2) | yes   |
         bending       | bendingModel (none linearHinge)      | yes      |
+        contact       | contactModel (none excludedVolume)   | no       | none
+        friction      | frictionModel (none coulomb)         | no       | none
+        wall          | wallModel (none wallPlanes)          | no       | none
+        breakage      | breakageModel (none criticalAngle)   | no       | none
         logInterval   | steps between progress lines         | no       | 100
         orientationInterval | steps between orientation records (0: off) | no | 0
     \endtable
@@ -118,6 +165,10 @@ class hydrodynamicsModel;
 class flowProviderModel;
 class integratorModel;
 class bendingModel;
+class contactModel;
+class frictionModel;
+class wallModel;
+class breakageModel;
 
 /*---------------------------------------------------------------------------*\
                          Class fiberCloud Declaration
@@ -144,6 +195,14 @@ class fiberCloud
         autoPtr<flowProviderModel> flowProvider_;
         autoPtr<integratorModel> integrator_;
         autoPtr<bendingModel> bending_;
+        autoPtr<contactModel> contact_;
+        autoPtr<frictionModel> friction_;
+        autoPtr<wallModel> wall_;
+        autoPtr<breakageModel> breakage_;
+
+        //- Contact parameters, neighbour list, breakage, loads (in .C)
+        struct coreWork;
+        std::unique_ptr<coreWork> work_;
 
         //- The core stepper
         std::unique_ptr<fiberCore::FiberStepper> stepper_;
@@ -151,15 +210,39 @@ class fiberCloud
         //- The fibers of the last gather (with their AB2 history)
         std::unique_ptr<fiberCore::FiberSet> fibers_;
 
-        //- The particles of each fiber of fibers_, in segment order
-        std::vector<std::vector<fiberSegment*>> chains_;
+        //- The particle of each segment of fibers_ (global segment order)
+        std::vector<fiberSegment*> segs_;
+
+        //- Per segment of fibers_: split family (-1: none) and the index
+        //  in it (see updateFamilies)
+        std::vector<label> family_;
+        std::vector<label> familyIndex_;
 
         //- Steps between progress lines and orientation records
         label logInterval_;
         label orientationInterval_;
 
-        //- Steps taken by evolve()
+        //- Steps taken by evolve() in this run
         label nSteps_;
+
+        // Restart state (uniform/lagrangian/<cloud>/fiberCloudState)
+
+            //- Steps since the start of the simulation (breakage phase)
+            label totalSteps_;
+
+            //- Next unused fiber id
+            label nextFiberId_;
+
+            //- Hinges broken and fibers removed at outlets so far
+            label nBroken_;
+            label nRemoved_;
+
+            //- Reference segment length of the contact defaults [m]
+            scalar lRef_;
+
+        //- Fiber-pair and wall contacts of the last step
+        label nContacts_;
+        label nWallContacts_;
 
         //- Wall clock at the last progress line
         std::chrono::steady_clock::time_point lastLog_;
@@ -176,13 +259,31 @@ class fiberCloud
         //- Read the properties and construct the sub-models
         void readProperties();
 
-        //- Group the particles into fibers_ and chains_
+        //- Read the restart state, if the start time has one
+        void readState();
+
+        //- Build the contact parameters, neighbour list and breakage
+        //  check (first step)
+        void startModels();
+
+        //- Group the particles into fibers_ and segs_
         void gather();
+
+        //- End the split families whose cut ends have separated
+        void updateFamilies();
+
+        //- Contact and wall loads of the current geometry into work_
+        void contactLoads();
 
         //- Advance fibers_ from t0 by dt
         void step(const scalar t0, const scalar dt);
 
-        //- Move the particles to the new segment centres and directions
+        //- Cut over-critical hinges (breakage model's period)
+        void breakFibers();
+
+        //- Move the particles to the new segment centres and directions,
+        //  write back ids, rates and status; remove the fibers that left
+        //  through outlets
         void scatter(const scalar t);
 
         //- Largest hinge angle of all fibers [rad]
@@ -196,6 +297,15 @@ public:
 
     //- The default cloud name
     static const word defaultName;
+
+    //- The per-segment status codes (field "status")
+    enum segmentStatus : label
+    {
+        statusActive = 0,       //!< at its centre, free
+        statusInFamily = 1,     //!< born from a split, sibling excluded
+        statusOutlet = 2,       //!< centre beyond an outlet ("patch")
+        statusBeyondWall = 3    //!< centre beyond another boundary
+    };
 
 
     // Constructors
@@ -249,6 +359,10 @@ public:
         //- Advance the fibers by one time step: from time - deltaT to
         //  the current time (call after the time increment)
         void evolve();
+
+        //- Write the particle fields and, with dynamics, the restart
+        //  state uniform/lagrangian/<cloudName>/fiberCloudState
+        virtual void writeFields() const;
 };
 
 

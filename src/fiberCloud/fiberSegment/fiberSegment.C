@@ -32,9 +32,18 @@ Foam::fiberSegment::fiberSegment
     particle(mesh, centre, celli),
     fiberId_(fiberId),
     segmentIndex_(segmentIndex),
+    status_(0),
+    hasHistory_(0),
+    family_(-1),
+    familyIndex_(segmentIndex),
     direction_(direction),
+    v_(Zero),
+    w_(Zero),
+    vHist_(Zero),
+    wHist_(Zero),
     length_(length),
-    diameter_(diameter)
+    diameter_(diameter),
+    hingeAngle_(0)
 {}
 
 
@@ -44,6 +53,10 @@ void Foam::fiberSegment::transformProperties(const tensor& T)
 {
     particle::transformProperties(T);
     direction_ = transform(T, direction_);
+    v_ = transform(T, v_);
+    w_ = transform(T, w_);
+    vHist_ = transform(T, vHist_);
+    wHist_ = transform(T, wHist_);
 }
 
 

@@ -21,7 +21,25 @@ Description
         direction      | vector | unit direction p_i
         length         | scalar | axis length l_i [m]
         diameter       | scalar | diameter d [m]
+        status         | label  | 0 active; 1 in a split family (contact with
+                                  its sibling pieces excluded until they
+                                  separate); 2 centre beyond an outlet
+                                  (parked on the outlet face); 3 centre pushed
+                                  beyond a wall (parked on the wall face, the
+                                  wall contact pushes it back)
+        hingeAngle     | scalar | angle at the segment's start hinge [rad]
+                                  (0 for segment 0)
+        startHinge     | vector | start hinge x_i [m] (output only)
+        v, w           | vector | start-hinge and angular velocity of the
+                                  last step (friction) [m/s], [1/s]
+        vHist, wHist   | vector | Adams-Bashforth 2 history (restart)
+        hasHistory     | label  | 1: vHist/wHist valid (restart)
+        family         | label  | -1, or the id of the fiber the segment
+                                  belonged to before a split (contacts)
+        familyIndex    | label  | the segment's index in that fiber
     \endtable
+    The fields after diameter are optional on reading (fiberSeed does not
+    write them): absent, they take 0, 0, (0 0 0), -1, segmentIndex.
 
 SourceFiles
     fiberSegment.C
@@ -62,14 +80,33 @@ class fiberSegment
         //- Index of the segment along its fiber
         label segmentIndex_;
 
+        //- Status code (see the table)
+        label status_;
+
+        //- 1 when vHist_/wHist_ hold a valid AB2 history
+        label hasHistory_;
+
+        //- Pre-split fiber id (-1: none) and index in it
+        label family_;
+        label familyIndex_;
+
         //- Unit direction p_i
         vector direction_;
+
+        //- Rates of the last step and the AB2 history
+        vector v_;
+        vector w_;
+        vector vHist_;
+        vector wHist_;
 
         //- Axis length l_i [m]
         scalar length_;
 
         //- Diameter d [m]
         scalar diameter_;
+
+        //- Angle at the start hinge [rad]
+        scalar hingeAngle_;
 
 
 public:
@@ -142,6 +179,107 @@ public:
         label segmentIndex() const
         {
             return segmentIndex_;
+        }
+
+        //- Fiber id and segment index (the cloud renumbers after a split)
+        label& fiberId()
+        {
+            return fiberId_;
+        }
+
+        label& segmentIndex()
+        {
+            return segmentIndex_;
+        }
+
+        label status() const
+        {
+            return status_;
+        }
+
+        label& status()
+        {
+            return status_;
+        }
+
+        label hasHistory() const
+        {
+            return hasHistory_;
+        }
+
+        label& hasHistory()
+        {
+            return hasHistory_;
+        }
+
+        label family() const
+        {
+            return family_;
+        }
+
+        label& family()
+        {
+            return family_;
+        }
+
+        label familyIndex() const
+        {
+            return familyIndex_;
+        }
+
+        label& familyIndex()
+        {
+            return familyIndex_;
+        }
+
+        const vector& v() const
+        {
+            return v_;
+        }
+
+        vector& v()
+        {
+            return v_;
+        }
+
+        const vector& w() const
+        {
+            return w_;
+        }
+
+        vector& w()
+        {
+            return w_;
+        }
+
+        const vector& vHist() const
+        {
+            return vHist_;
+        }
+
+        vector& vHist()
+        {
+            return vHist_;
+        }
+
+        const vector& wHist() const
+        {
+            return wHist_;
+        }
+
+        vector& wHist()
+        {
+            return wHist_;
+        }
+
+        scalar hingeAngle() const
+        {
+            return hingeAngle_;
+        }
+
+        scalar& hingeAngle()
+        {
+            return hingeAngle_;
         }
 
         const vector& direction() const

@@ -31,16 +31,26 @@ Foam::fiberSegment::fiberSegment
     particle(mesh, is, readFields, newFormat),
     fiberId_(-1),
     segmentIndex_(-1),
+    status_(0),
+    hasHistory_(0),
+    family_(-1),
+    familyIndex_(-1),
     direction_(Zero),
+    v_(Zero),
+    w_(Zero),
+    vHist_(Zero),
+    wHist_(Zero),
     length_(0),
-    diameter_(0)
+    diameter_(0),
+    hingeAngle_(0)
 {
     if (readFields)
     {
         if (is.format() == IOstream::ASCII)
         {
-            is  >> fiberId_ >> segmentIndex_ >> direction_
-                >> length_ >> diameter_;
+            is  >> fiberId_ >> segmentIndex_ >> status_ >> hasHistory_
+                >> family_ >> familyIndex_ >> direction_ >> v_ >> w_
+                >> vHist_ >> wHist_ >> length_ >> diameter_ >> hingeAngle_;
         }
         else if (!is.checkLabelSize<>() || !is.checkScalarSize<>())
         {
@@ -49,9 +59,18 @@ Foam::fiberSegment::fiberSegment
 
             readRawLabel(is, &fiberId_);
             readRawLabel(is, &segmentIndex_);
+            readRawLabel(is, &status_);
+            readRawLabel(is, &hasHistory_);
+            readRawLabel(is, &family_);
+            readRawLabel(is, &familyIndex_);
             readRawScalar(is, direction_.data(), vector::nComponents);
+            readRawScalar(is, v_.data(), vector::nComponents);
+            readRawScalar(is, w_.data(), vector::nComponents);
+            readRawScalar(is, vHist_.data(), vector::nComponents);
+            readRawScalar(is, wHist_.data(), vector::nComponents);
             readRawScalar(is, &length_);
             readRawScalar(is, &diameter_);
+            readRawScalar(is, &hingeAngle_);
 
             is.endRawRead();
         }
@@ -100,6 +119,42 @@ void Foam::fiberSegment::readFields(Cloud<fiberSegment>& c)
     );
     c.checkFieldIOobject(c, diameter);
 
+    // Optional (absent in fiberSeed's output): status, hinge angle, the
+    // rates and the AB2 history, the split family
+    auto optional = [&c, valid](const word& name, auto& field, const auto& def)
+    {
+        IOobject io(c.fieldIOobject(name, IOobject::READ_IF_PRESENT));
+        using fieldType = typename std::decay<decltype(field)>::type;
+        if (valid && io.typeHeaderOk<fieldType>(true))
+        {
+            fieldType f(io, valid);
+            c.checkFieldIOobject(c, f);
+            field.transfer(f);
+        }
+        else
+        {
+            field.setSize(c.size(), def);
+        }
+    };
+    IOField<label> status(c.fieldIOobject("status", IOobject::NO_READ), 0);
+    IOField<label> hasHistory(c.fieldIOobject("hasHistory", IOobject::NO_READ), 0);
+    IOField<label> family(c.fieldIOobject("family", IOobject::NO_READ), 0);
+    IOField<label> familyIndex(c.fieldIOobject("familyIndex", IOobject::NO_READ), 0);
+    IOField<vector> v(c.fieldIOobject("v", IOobject::NO_READ), 0);
+    IOField<vector> w(c.fieldIOobject("w", IOobject::NO_READ), 0);
+    IOField<vector> vHist(c.fieldIOobject("vHist", IOobject::NO_READ), 0);
+    IOField<vector> wHist(c.fieldIOobject("wHist", IOobject::NO_READ), 0);
+    IOField<scalar> hingeAngle(c.fieldIOobject("hingeAngle", IOobject::NO_READ), 0);
+    optional("status", status, label(0));
+    optional("hasHistory", hasHistory, label(0));
+    optional("family", family, label(-1));
+    optional("familyIndex", familyIndex, label(-1));
+    optional("v", v, vector::zero);
+    optional("w", w, vector::zero);
+    optional("vHist", vHist, vector::zero);
+    optional("wHist", wHist, vector::zero);
+    optional("hingeAngle", hingeAngle, scalar(0));
+
     label i = 0;
     for (fiberSegment& p : c)
     {
@@ -108,6 +163,15 @@ void Foam::fiberSegment::readFields(Cloud<fiberSegment>& c)
         p.direction_ = direction[i];
         p.length_ = length[i];
         p.diameter_ = diameter[i];
+        p.status_ = status[i];
+        p.hasHistory_ = hasHistory[i];
+        p.family_ = family[i];
+        p.familyIndex_ = familyIndex[i] < 0 ? segmentIndex[i] : familyIndex[i];
+        p.v_ = v[i];
+        p.w_ = w[i];
+        p.vHist_ = vHist[i];
+        p.wHist_ = wHist[i];
+        p.hingeAngle_ = hingeAngle[i];
         ++i;
     }
 }
@@ -137,6 +201,17 @@ void Foam::fiberSegment::writeFields(const Cloud<fiberSegment>& c)
         np
     );
 
+    IOField<label> status(c.fieldIOobject("status", IOobject::NO_READ), np);
+    IOField<label> hasHistory(c.fieldIOobject("hasHistory", IOobject::NO_READ), np);
+    IOField<label> family(c.fieldIOobject("family", IOobject::NO_READ), np);
+    IOField<label> familyIndex(c.fieldIOobject("familyIndex", IOobject::NO_READ), np);
+    IOField<vector> v(c.fieldIOobject("v", IOobject::NO_READ), np);
+    IOField<vector> w(c.fieldIOobject("w", IOobject::NO_READ), np);
+    IOField<vector> vHist(c.fieldIOobject("vHist", IOobject::NO_READ), np);
+    IOField<vector> wHist(c.fieldIOobject("wHist", IOobject::NO_READ), np);
+    IOField<scalar> hingeAngle(c.fieldIOobject("hingeAngle", IOobject::NO_READ), np);
+    IOField<vector> startHinge(c.fieldIOobject("startHinge", IOobject::NO_READ), np);
+
     label i = 0;
     for (const fiberSegment& p : c)
     {
@@ -145,6 +220,16 @@ void Foam::fiberSegment::writeFields(const Cloud<fiberSegment>& c)
         direction[i] = p.direction_;
         length[i] = p.length_;
         diameter[i] = p.diameter_;
+        status[i] = p.status_;
+        hasHistory[i] = p.hasHistory_;
+        family[i] = p.family_;
+        familyIndex[i] = p.familyIndex_;
+        v[i] = p.v_;
+        w[i] = p.w_;
+        vHist[i] = p.vHist_;
+        wHist[i] = p.wHist_;
+        hingeAngle[i] = p.hingeAngle_;
+        startHinge[i] = p.startHinge();
         ++i;
     }
 
@@ -153,6 +238,16 @@ void Foam::fiberSegment::writeFields(const Cloud<fiberSegment>& c)
     direction.write(np > 0);
     length.write(np > 0);
     diameter.write(np > 0);
+    status.write(np > 0);
+    hasHistory.write(np > 0);
+    family.write(np > 0);
+    familyIndex.write(np > 0);
+    v.write(np > 0);
+    w.write(np > 0);
+    vHist.write(np > 0);
+    wHist.write(np > 0);
+    hingeAngle.write(np > 0);
+    startHinge.write(np > 0);
 }
 
 
@@ -165,9 +260,18 @@ Foam::Ostream& Foam::operator<<(Ostream& os, const fiberSegment& p)
         os  << static_cast<const particle&>(p)
             << token::SPACE << p.fiberId_
             << token::SPACE << p.segmentIndex_
+            << token::SPACE << p.status_
+            << token::SPACE << p.hasHistory_
+            << token::SPACE << p.family_
+            << token::SPACE << p.familyIndex_
             << token::SPACE << p.direction_
+            << token::SPACE << p.v_
+            << token::SPACE << p.w_
+            << token::SPACE << p.vHist_
+            << token::SPACE << p.wHist_
             << token::SPACE << p.length_
-            << token::SPACE << p.diameter_;
+            << token::SPACE << p.diameter_
+            << token::SPACE << p.hingeAngle_;
     }
     else
     {

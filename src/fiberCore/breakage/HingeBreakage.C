@@ -33,7 +33,9 @@ int HingeBreakage::breakFibers(FiberSet& fibers) const
     // indices (still to be visited) unchanged
     for (int f = fibers.nFibers() - 1; f >= 0; --f)
     {
-        const FiberMaterial& m = fibers.material[f];
+        // A copy: splitFiber inserts into fibers.material (a reference
+        // would dangle after the first cut of this fiber)
+        const FiberMaterial m = fibers.material[f];
         for (int h = fibers.nSegments(f) - 1; h >= 1; --h)
         {
             const int k = fibers.segBegin(f) + h;

@@ -81,4 +81,20 @@ expectError "mistyped bending model" "Unknown bending type linearHing" "linearHi
 expectError "frozen flow case missing" "keyword case" \
     -- -entry flowProvider/model -set frozen ++ -entry flowProvider/frozenCoeffs/case -set '"../noSuchCase"'
 
+ev="{ model excludedVolume; excludedVolumeCoeffs { nu 1; shearRateRef 1; } }"
+expectError "mistyped contact model" "Unknown contact type excludedVolum" "excludedVolume" "none" \
+    -- -entry contact -set "{ model excludedVolum; }"
+expectError "missing shearRateRef" "'shearRateRef'" "excludedVolumeCoeffs" \
+    -- -entry contact -set "{ model excludedVolume; excludedVolumeCoeffs { nu 1; } }"
+expectError "Bev <= 0" "'Bev'" \
+    -- -entry contact -set "{ model excludedVolume; excludedVolumeCoeffs { nu 1; shearRateRef 1; Bev -1; } }"
+expectError "wall without contact" "wall acts through the contact law" \
+    -- -entry wall -set "{ model wallPlanes; }"
+expectError "friction mu < 0" "'mu'" "coulombCoeffs" \
+    -- -entry contact -set "$ev" ++ -entry friction -set "{ model coulomb; coulombCoeffs { mu -0.1; } }"
+expectError "mistyped breakage model" "Unknown breakage type criticalAngel" "criticalAngle" \
+    -- -entry breakage -set "{ model criticalAngel; }"
+expectError "breakagePeriod 0" "'breakagePeriod'" \
+    -- -entry breakage -set "{ model criticalAngle; criticalAngleCoeffs { breakagePeriod 0; } }"
+
 echo "fiberCloudPropertiesErrors: passed ($n bad dictionaries)"

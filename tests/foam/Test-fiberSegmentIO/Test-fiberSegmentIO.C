@@ -13,7 +13,9 @@ Description
              labels and 32-bit scalars, composed byte by byte here).
     -write:  writes a cloud of known segments at the current time, in the
              case's writeFormat;
-    -read:   reads it back and compares every field.
+    -read:   reads it back and compares every field, the dynamic state
+             (status, rates, AB2 history, split family, hinge angle)
+             included.
 
     Tolerances: binary must be exact. ASCII is written with writePrecision
     digits, so each value carries a relative rounding error of at most
@@ -65,6 +67,16 @@ struct expected
     vector p;
     scalar l;
     scalar d;
+    // The dynamic state (optional on reading)
+    label status;
+    label hasHistory;
+    label family;
+    label familyIndex;
+    vector v;
+    vector w;
+    vector vHist;
+    vector wHist;
+    scalar hingeAngle;
 };
 
 List<expected> knownSegments(const fvMesh& mesh)
@@ -80,6 +92,15 @@ List<expected> knownSegments(const fvMesh& mesh)
         e[k].p = normalised(vector(1.0/3.0 + k, std::sqrt(2.0), -std::exp(-k/7.0)));
         e[k].l = 1e-4*(1.0 + k/7.0);
         e[k].d = 1.5e-5 + k*1.234567890123e-7;
+        e[k].status = k % 4;
+        e[k].hasHistory = k % 2;
+        e[k].family = k > 3 ? 2000 + k : -1;
+        e[k].familyIndex = k + 1;
+        e[k].v = vector(1.0/7.0, -k*std::sqrt(3.0), 1e-9/(k + 1));
+        e[k].w = vector(-std::exp(1.0*k), 2.0/3.0, 0.1*k);
+        e[k].vHist = e[k].v*(1 + 1.0/11.0);
+        e[k].wHist = e[k].w*(1 - 1.0/13.0);
+        e[k].hingeAngle = std::atan(1.0)*k/9.0;
     }
     return e;
 }
@@ -96,7 +117,26 @@ bool sameSegment
      && near(s.direction(), e.p, relTol)
      && near(s.length(), e.l, relTol)
      && near(s.diameter(), e.d, relTol)
-     && near(s.position(), e.c, max(relTol, 1e-12));
+     && near(s.position(), e.c, max(relTol, 1e-12))
+     && s.status() == e.status && s.hasHistory() == e.hasHistory
+     && s.family() == e.family && s.familyIndex() == e.familyIndex
+     && near(s.v(), e.v, relTol) && near(s.w(), e.w, relTol)
+     && near(s.vHist(), e.vHist, relTol) && near(s.wHist(), e.wHist, relTol)
+     && near(s.hingeAngle(), e.hingeAngle, relTol);
+}
+
+
+void setState(fiberSegment& s, const expected& e)
+{
+    s.status() = e.status;
+    s.hasHistory() = e.hasHistory;
+    s.family() = e.family;
+    s.familyIndex() = e.familyIndex;
+    s.v() = e.v;
+    s.w() = e.w;
+    s.vHist() = e.vHist;
+    s.wHist() = e.wHist;
+    s.hingeAngle() = e.hingeAngle;
 }
 
 template<class T>
@@ -109,10 +149,11 @@ void appendRaw(std::string& buf, T value)
 void streamRoundTrips(const fvMesh& mesh)
 {
     const expected e = knownSegments(mesh)[3];
-    const fiberSegment s
+    fiberSegment s
     (
         mesh, e.c, mesh.findCell(e.c), e.fiberId, e.segI, e.p, e.l, e.d
     );
+    setState(s, e);
 
     // ASCII, at full precision
     {
@@ -155,12 +196,20 @@ void streamRoundTrips(const fvMesh& mesh)
         buf += ")(";
         appendRaw<int64_t>(buf, e.fiberId);
         appendRaw<int64_t>(buf, e.segI);
-        for (direction i = 0; i < 3; ++i)
+        appendRaw<int64_t>(buf, e.status);
+        appendRaw<int64_t>(buf, e.hasHistory);
+        appendRaw<int64_t>(buf, e.family);
+        appendRaw<int64_t>(buf, e.familyIndex);
+        for (const vector* x : {&e.p, &e.v, &e.w, &e.vHist, &e.wHist})
         {
-            appendRaw<float>(buf, e.p[i]);
+            for (direction i = 0; i < 3; ++i)
+            {
+                appendRaw<float>(buf, (*x)[i]);
+            }
         }
         appendRaw<float>(buf, e.l);
         appendRaw<float>(buf, e.d);
+        appendRaw<float>(buf, e.hingeAngle);
         buf += ")";
 
         IStringStream is(buf, IOstream::BINARY);
@@ -203,6 +252,11 @@ int main(int argc, char *argv[])
                 cloud.addSegment(e.c, e.fiberId, e.segI, e.p, e.l, e.d),
                 "segment inside the mesh"
             );
+        }
+        label k = 0;
+        for (fiberSegment& s : cloud)
+        {
+            setState(s, known[k++]);
         }
         cloud.write();
         Info<< "Wrote " << cloud.size() << " segments in "

@@ -20,14 +20,14 @@ Usage
     \verbatim
     flowProvider
     {
-        model       analytic;           // analytic | frozen
+        model       analytic;   // analytic | frozen | timeSeries | live
         analyticCoeffs { flow simpleShear; shearRate 1; nu 1; }
     }
     \endverbatim
 
     \table
         Property    | Description                   | Required | Default
-        model       | analytic or frozen            | yes      |
+        model       | analytic frozen timeSeries live | yes    |
         \<model\>Coeffs | coefficients of the model | yes      |
     \endtable
 
@@ -115,6 +115,22 @@ public:
         //  its point location (-1: none); only mesh-based models use it
         virtual void setSeedCell(const label celli) const
         {}
+
+        //- The fiber whose points the next sample() calls hold: its
+        //  segments' cells (fiber case mesh), hinges x[0..N], directions
+        //  p and lengths l (valid until the next call). Mesh-based models
+        //  seed their search with it (cellPoint) or sample per segment
+        //  (cellCentreGradient); the default seeds with cells[0]
+        virtual void setFiber
+        (
+            const labelUList& cells,
+            const fiberCore::Vector3* x,
+            const fiberCore::Vector3* p,
+            const double* l
+        ) const
+        {
+            setSeedCell(cells.size() ? cells[0] : -1);
+        }
 
         //- Sample points that lay outside the flow domain so far
         virtual label nOutside() const

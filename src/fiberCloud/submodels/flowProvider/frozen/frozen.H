@@ -7,31 +7,17 @@ Class
 
 Description
     A steady flow read once from a time of a separate flow case (e.g. a
-    converged simpleFoam run): its mesh, U, and its viscosity from its
-    constant/transportProperties through singlePhaseTransportModel
-    (Newtonian, BirdCarreau, CrossPowerLaw, ...: nu evaluated once at the
-    read U), eta = rho nu; Omega = fvc::curl(U)/2 computed once.
+    converged simpleFoam or a stopped interFoam run): its mesh, U,
+    Omega = fvc::curl(U)/2 and the viscosity of its
+    constant/transportProperties (see flowLevel: single phase eta = rho nu
+    with nu evaluated at the read U; two phases (interFoam) eta = mu of
+    incompressibleTwoPhaseMixture at the read alpha).
 
-    Sampling (interpolation "cellPoint", interpolationCellPoint): each
-    point is located in a cell of the flow mesh by a face walk
-    (meshSearch::findCell with a seed) starting from the cell of the
-    fiber's first segment for the first sample point of a fiber, and from
-    the previous sample point's cell after that (the samples run along the
-    chain, so each walk is a few cells). When the walk fails (a local
-    minimum at a concave boundary) the octree search takes over. The
-    values are then the tet-linear interpolation of the cell and point
-    values (exact for a linear field whose point values are exact). The
-    segment cell is a valid seed only when the fiber case's mesh is the
-    flow case's mesh (the fiber case uses a copy of its polyMesh); a
-    different mesh is allowed, its points are then located by octree
-    search only.
-
-    A sample point outside the flow domain is first shifted back across
-    the translational cyclic pairs of the flow mesh (fibers are kept
-    unwrapped across periodic boundaries, see periodicShifts.H); if it is
-    still outside (a bead of a fiber touching a wall) it takes the values
-    of the nearest cell centre, and the count is reported in the cloud's
-    progress line.
+    The samples are taken by the selected interpolation model (cellPoint:
+    each point located by a face walk and interpolated; or
+    cellCentreGradient: the linear field of the segment centre's cell,
+    see interpolationModel.H and flowSampler.H for the point location,
+    the periodic images and the points outside the domain).
 
 Usage
     \verbatim
@@ -40,9 +26,10 @@ Usage
         model       frozen;
         frozenCoeffs
         {
-            case        "../couette";   // relative to this case
-            time        latestTime;     // or a time value, e.g. 500
-            U           U;              // optional, field name
+            case          "../couette";   // relative to this case
+            time          latestTime;     // or a time value, e.g. 500
+            U             U;              // optional, field name
+            interpolation cellPoint;      // optional: cellCentreGradient
         }
     }
     \endverbatim
@@ -52,6 +39,7 @@ Usage
         case     | flow case directory (absolute or relative to the fiber case) | yes |
         time     | latestTime or a time of the flow case | yes     |
         U        | name of the velocity field            | no      | U
+        interpolation | cellPoint or cellCentreGradient  | no      | cellPoint
     \endtable
 
 SourceFiles
@@ -63,12 +51,8 @@ SourceFiles
 #define flowProviderModels_frozen_H
 
 #include "flowProviderModel.H"
-#include "Time.H"
-#include "volFields.H"
-#include "surfaceFields.H"
-#include "interpolationCellPoint.H"
-#include "meshSearch.H"
-#include "singlePhaseTransportModel.H"
+#include "flowLevel.H"
+#include "flowSampler.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -76,6 +60,11 @@ namespace Foam
 {
 namespace flowProviderModels
 {
+
+//- The flow case directory of a provider's "case" entry (relative to the
+//  fiber case), checked for system/controlDict
+fileName flowCaseDir(const dictionary& coeffs, const fvMesh& fiberMesh);
+
 
 /*---------------------------------------------------------------------------*\
                            Class frozen Declaration
@@ -90,42 +79,17 @@ class frozen
         //- The flow case directory
         fileName caseDir_;
 
-        //- The flow case's time and mesh
-        autoPtr<Time> time_;
-        autoPtr<fvMesh> flowMesh_;
+        //- The flow at the chosen time
+        autoPtr<flowLevel> level_;
 
-        //- Fields on the flow mesh
-        autoPtr<volVectorField> U_;
-        autoPtr<surfaceScalarField> phi_;
-        autoPtr<singlePhaseTransportModel> transport_;
-        autoPtr<volVectorField> Omega_;
-        autoPtr<volScalarField> eta_;
-
-        //- Interpolators
-        autoPtr<interpolationCellPoint<vector>> UInterp_;
-        autoPtr<interpolationCellPoint<vector>> OmegaInterp_;
-        autoPtr<interpolationCellPoint<scalar>> etaInterp_;
-
-        //- Point location on the flow mesh
-        autoPtr<meshSearch> search_;
-
-        //- The fiber case's cells are the flow mesh's cells
-        bool sameMesh_;
-
-        //- Translations of the flow mesh's periodic (cyclic) pairs
-        List<vector> shifts_;
-
-        //- Seed of the next sample() (flow mesh cell, -1: none)
-        mutable label seed_;
-
-        //- Sample points found outside the flow domain
-        mutable label nOutside_;
+        //- Point location on its mesh
+        autoPtr<flowSampler> sampler_;
 
 
     // Private Member Functions
 
-        //- Select the flow case's time from the "time" entry
-        void setFlowTime();
+        //- The flow case's time of the "time" entry
+        instant flowTime(const instantList& times) const;
 
 
 public:
@@ -144,14 +108,20 @@ public:
 
     // Member Functions
 
-        void setSeedCell(const label celli) const override
+        void setFiber
+        (
+            const labelUList& cells,
+            const fiberCore::Vector3* x,
+            const fiberCore::Vector3* p,
+            const double* l
+        ) const override
         {
-            seed_ = sameMesh_ ? celli : -1;
+            sampler_->setFiber(cells, x, p, l);
         }
 
         label nOutside() const override
         {
-            return nOutside_;
+            return sampler_->nOutside();
         }
 
         void sample

@@ -1,0 +1,105 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::breakageModel
+
+Description
+    Run-time selection of hinge breakage (MODEL.md "Breakage"). The check
+    and the split are the core's (fiberCore::HingeBreakage,
+    FiberSet::splitFiber) with the material's sigmaU and E and the
+    segments' d; the cloud renumbers the pieces (new unique fiber ids from
+    a counter kept across restarts) and keeps the two new ends of a split
+    out of each other's contact list until they separate (the "family",
+    see fiberCloud). "none" has active() == false.
+
+Usage
+    \verbatim
+    breakage
+    {
+        model       criticalAngle;      // none | criticalAngle
+        criticalAngleCoeffs { breakagePeriod 10; }
+    }
+    \endverbatim
+    A missing "breakage" dictionary means "none".
+
+SourceFiles
+    breakageModel.C
+    breakageModelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef breakageModel_H
+#define breakageModel_H
+
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class breakageModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class breakageModel
+{
+protected:
+
+    //- The \<type\>Coeffs sub-dictionary (empty if absent)
+    const dictionary coeffs_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("breakageModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        breakageModel,
+        dictionary,
+        (const dictionary& dict),
+        (dict)
+    );
+
+
+    // Constructors
+
+        //- Construct from the concern's dictionary and the model name
+        breakageModel(const dictionary& dict, const word& type);
+
+        //- Select from the "breakage" sub-dictionary of dict (absent:
+        //  "none")
+        static autoPtr<breakageModel> New(const dictionary& dict);
+
+
+    //- Destructor
+    virtual ~breakageModel() = default;
+
+
+    // Member Functions
+
+        //- False only for "none": the cloud then skips the concern
+        virtual bool active() const
+        {
+            return true;
+        }
+
+        //- Steps between checks
+        virtual label period() const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

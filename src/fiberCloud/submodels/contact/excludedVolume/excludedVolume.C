@@ -1,0 +1,76 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "excludedVolume.H"
+#include "addToRunTimeSelectionTable.H"
+#include "MinMax.H"
+#include <cmath>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace contactModels
+{
+    defineTypeNameAndDebug(excludedVolume, 0);
+    addToRunTimeSelectionTable(contactModel, excludedVolume, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::contactModels::excludedVolume::excludedVolume(const dictionary& dict, const scalar rho)
+:
+    contactModel(dict, typeName),
+    rho_(rho),
+    nu_(coeffs_.getCheck<scalar>("nu", scalarMinMax(VSMALL, GREAT))),
+    shearRateRef_
+    (
+        coeffs_.getCheck<scalar>("shearRateRef", scalarMinMax(VSMALL, GREAT))
+    ),
+    Aev_(coeffs_.found("Aev")
+      ? coeffs_.getCheck<scalar>("Aev", scalarMinMax(VSMALL, GREAT)) : -1),
+    Bev_(coeffs_.getCheckOrDefault<scalar>("Bev", 10, scalarMinMax(VSMALL, GREAT))),
+    hCut_
+    (
+        coeffs_.getCheckOrDefault<scalar>
+        (
+            "cutoff", std::log(1e3)/Bev_, scalarMinMax(VSMALL, GREAT)
+        )
+    ),
+    skin_(coeffs_.found("skin")
+      ? coeffs_.getCheck<scalar>("skin", scalarMinMax(VSMALL, GREAT)) : -1),
+    nExcluded_(coeffs_.found("nExcluded")
+      ? coeffs_.getCheck<label>("nExcluded", labelMinMax(1, 100)) : 0)
+{
+
+    Info<< "    excludedVolume: nu " << nu_ << " m^2/s, shearRateRef "
+        << shearRateRef_ << " 1/s, Bev " << Bev_ << ", cutoff " << hCut_;
+    if (Aev_ > 0)
+    {
+        Info<< ", Aev " << Aev_ << " N";
+    }
+    Info<< endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+fiberCore::ContactParameters
+Foam::contactModels::excludedVolume::parameters(const scalar lRef) const
+{
+    fiberCore::ContactParameters par =
+        fiberCore::ContactParameters::defaults(rho_*nu_, shearRateRef_, lRef);
+    if (Aev_ > 0)
+    {
+        par.ev.Aev = Aev_;
+    }
+    par.ev.Bev = Bev_;
+    par.ev.hCut = hCut_;
+    return par;
+}
+
+// ************************************************************************* //

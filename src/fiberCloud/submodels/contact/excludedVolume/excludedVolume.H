@@ -1,0 +1,129 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::contactModels::excludedVolume
+
+Description
+    Excluded-volume repulsion between segments (MODEL.md "Contacts",
+    docs/core-contact.md): F(h) = Aev [exp(-Bev h) - exp(-Bev hc)] for the
+    gap ratio h = |G|/a - 2 < hc (h = |G|/a - 1 against a wall), zero
+    beyond; finite at full overlap. Overlap under a load F:
+    delta = (a/Bev) ln(F/Aev) (+ the shift correction).
+    The defaults are the core's ContactParameters::defaults with the matrix
+    viscosity eta = rho nu (material rho, the reference kinematic viscosity
+    nu given here) and the REFERENCE shear rate shearRateRef of the case
+    (wall speed/gap, mean velocity/half-width; never the local rate, which
+    is 0 in plug flow and would switch contacts off). lRef is the largest
+    segment length of the cloud at the start of the run (kept in
+    uniform/lagrangian/<cloud>/fiberCloudState across restarts).
+    Neighbours: fiberCore::VerletList with cut-off (2 + hc) a and the skin;
+    rebuilt when a segment end moved by skin/2, after a breakage and at
+    the first step after each write time (so that a restart sums the
+    contact forces in the same order as an uninterrupted run).
+
+Usage
+    \verbatim
+    contact
+    {
+        model       excludedVolume;
+        excludedVolumeCoeffs
+        {
+            nu              1e-3;   // reference kinematic viscosity [m^2/s]
+            shearRateRef    10;     // reference shear rate [1/s]
+            // Aev  1e-9;  Bev 10;  cutoff 0.69;  skin 5e-6;  nExcluded 1;
+        }
+    }
+    \endverbatim
+
+    \table
+        Property     | Description                           | Required | Default
+        nu           | reference kinematic viscosity [m^2/s] | yes |
+        shearRateRef | reference shear rate [1/s]            | yes |
+        Aev          | force scale [N]                       | no  | rho nu shearRateRef lRef^2
+        Bev          | steepness [-]                         | no  | 10
+        cutoff       | cut-off gap ratio hc = (|G| - 2a)/a   | no  | ln(1e3)/Bev
+        skin         | Verlet skin [m]; a few times the largest end displacement per step keeps rebuilds rare (count in the progress line) | no  | 0.5 a
+        nExcluded    | same-fiber index distance skipped     | no  | 1, or 2 when l < (2 + hc) a
+    \endtable
+
+SourceFiles
+    excludedVolume.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactModels_excludedVolume_H
+#define contactModels_excludedVolume_H
+
+#include "contactModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace contactModels
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class excludedVolume Declaration
+\*---------------------------------------------------------------------------*/
+
+class excludedVolume
+:
+    public contactModel
+{
+    //- Matrix density [kg/m^3], reference nu [m^2/s], shear rate [1/s]
+    const scalar rho_;
+    const scalar nu_;
+    const scalar shearRateRef_;
+
+    //- Aev [N] (-1: default), Bev, cut-off gap ratio
+    const scalar Aev_;
+    const scalar Bev_;
+    const scalar hCut_;
+
+    //- Skin [m] (-1: 0.5 a) and exclusion (0: automatic)
+    const scalar skin_;
+    const label nExcluded_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("excludedVolume");
+
+
+    //- Construct from the "contact" dictionary
+    excludedVolume(const dictionary& dict, const scalar rho);
+
+    fiberCore::ContactParameters parameters
+    (
+        const scalar lRef
+    ) const override;
+
+    scalar shearRateRef() const override
+    {
+        return shearRateRef_;
+    }
+
+    scalar skin(const scalar a) const override
+    {
+        return skin_ > 0 ? skin_ : 0.5*a;
+    }
+
+    label nExcluded() const override
+    {
+        return nExcluded_;
+    }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace contactModels
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

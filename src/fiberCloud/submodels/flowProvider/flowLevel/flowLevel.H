@@ -1,0 +1,140 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::flowLevel
+
+Description
+    One time level of a separate flow case, for the frozen and timeSeries
+    flow providers: the case's own Time (no function objects, no
+    libraries) and fvMesh (read once), and at the loaded time U,
+    phi = fvc::flux(U), Omega = fvc::curl(U)/2, the dynamic viscosity eta
+    and an interpolation model bound to them. load() reads another time
+    into the same mesh.
+
+    The viscosity comes from the case's constant/transportProperties:
+    - single phase (singlePhaseTransportModel: Newtonian, BirdCarreau,
+      CrossPowerLaw, ...; nu evaluated at the loaded U): eta = rho nu,
+      rho the matrix density of the cloud's material block;
+    - two phases (an entry "phases (water air)", interFoam's
+      incompressibleTwoPhaseMixture with alpha.<phase1> of the loaded
+      time): eta = mu = alpha rho1 nu1 + (1 - alpha) rho2 nu2, alpha
+      clipped to [0, 1]; the material rho is not used.
+
+SourceFiles
+    flowLevel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef flowLevel_H
+#define flowLevel_H
+
+#include "Time.H"
+#include "fvMesh.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "singlePhaseTransportModel.H"
+#include "incompressibleTwoPhaseMixture.H"
+#include "interpolationModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class flowLevel Declaration
+\*---------------------------------------------------------------------------*/
+
+class flowLevel
+{
+    // Private data
+
+        //- The flow case's time and mesh
+        autoPtr<Time> time_;
+        autoPtr<fvMesh> mesh_;
+
+        //- Name of the velocity field
+        const word UName_;
+
+        //- Matrix density [kg/m^3] (single phase)
+        const scalar rho_;
+
+        //- Fields at the loaded time
+        autoPtr<volVectorField> U_;
+        autoPtr<surfaceScalarField> phi_;
+        autoPtr<singlePhaseTransportModel> transport_;
+        autoPtr<incompressibleTwoPhaseMixture> mixture_;
+        autoPtr<volVectorField> Omega_;
+        autoPtr<volScalarField> eta_;
+
+        //- The interpolation model on those fields
+        autoPtr<interpolationModel> interp_;
+
+        //- Two-phase transportProperties (an entry "phases")
+        bool twoPhase_;
+
+
+public:
+
+    // Constructors
+
+        //- Open the case caseDir (the mesh of its first time or
+        //  constant), the interpolation selected from coeffs
+        flowLevel
+        (
+            const fileName& caseDir,
+            const word& UName,
+            const scalar rho,
+            const dictionary& coeffs
+        );
+
+
+    //- Destructor
+    ~flowLevel();
+
+
+    // Member Functions
+
+        //- The case's written times (without constant), in order
+        instantList times() const;
+
+        //- Read the fields at time t (one of times())
+        void load(const instant& t);
+
+        //- The loaded time's value
+        scalar value() const
+        {
+            return time_->value();
+        }
+
+        const fvMesh& mesh() const
+        {
+            return mesh_();
+        }
+
+        const volScalarField& eta() const
+        {
+            return eta_();
+        }
+
+        const interpolationModel& interp() const
+        {
+            return interp_();
+        }
+
+        bool twoPhase() const
+        {
+            return twoPhase_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,151 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::flowSampler
+
+Description
+    Where the sample points of a fiber lie on a flow mesh, for the
+    mesh-based flow providers (frozen, timeSeries, live), and their
+    sampling through one interpolation model, or two blended linearly
+    (two time levels: the samples are linear in the fields, so blending
+    the samples is sampling the blended fields).
+
+    Point location (interpolation models with perPoint(), cellPoint):
+    meshSearch::findCell by a face walk from the cell of the fiber's first
+    segment for the first point, from the previous point's cell after that
+    (the samples run along the chain); the octree search when the walk
+    fails; then the point shifted by the mesh's cyclic translations (the
+    chains are unwrapped, see periodicShifts.H); a point outside the
+    domain after that takes the values of the nearest cell centre and is
+    counted (nOutside).
+
+    Segment cells (cellCentreGradient): each sample point belongs to the
+    segment nearest to it (searched forward along the chain, as the
+    samples are in chain order); the segment's cell is its particle's
+    cell when the fiber case's mesh is the flow mesh, else its centre is
+    located once per step by octree search. The point is shifted into the
+    periodic image next to that cell.
+
+    The segment cells seed the search only when the fiber case's mesh is
+    the flow mesh (same cell count and cell centres to 1e-9 of the domain
+    size); on another mesh every location is an octree search.
+
+SourceFiles
+    flowSampler.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef flowSampler_H
+#define flowSampler_H
+
+#include "fvMesh.H"
+#include "meshSearch.H"
+#include "interpolationModel.H"
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class flowSampler Declaration
+\*---------------------------------------------------------------------------*/
+
+class flowSampler
+{
+    // Private data
+
+        const fvMesh& flowMesh_;
+
+        //- Point location on the flow mesh
+        meshSearch search_;
+
+        //- Translations of the flow mesh's periodic (cyclic) pairs
+        List<vector> shifts_;
+
+        //- The fiber case's cells are the flow mesh's cells
+        bool sameMesh_;
+
+        //- Seed of the next point location (flow mesh cell, -1: none)
+        mutable label seed_;
+
+        //- The fiber of the next samples (setFiber; nSeg_ 0: none)
+        mutable std::vector<label> fiberCells_;
+        mutable const fiberCore::Vector3* x_;
+        mutable const fiberCore::Vector3* p_;
+        mutable const double* l_;
+        mutable int nSeg_;
+
+        //- Per segment: flow cell (-2: not located yet) and the shift
+        //  of its points into the cell's periodic image
+        mutable std::vector<label> segCell_;
+        mutable std::vector<vector> segShift_;
+
+        //- Sample points found outside the flow domain
+        mutable label nOutside_;
+
+
+    // Private Member Functions
+
+        //- Locate pt (from hint): its cell and position, -1 outside
+        label locate(const point& pt, const label hint, point& at) const;
+
+        //- The flow cell of segment k (located on first use)
+        label segmentCell(const int k) const;
+
+
+public:
+
+    // Constructors
+
+        //- Construct on the flow mesh, for fibers on the fiber mesh
+        flowSampler(const fvMesh& flowMesh, const fvMesh& fiberMesh);
+
+
+    // Member Functions
+
+        bool sameMesh() const
+        {
+            return sameMesh_;
+        }
+
+        label nOutside() const
+        {
+            return nOutside_;
+        }
+
+        //- The fiber of the next sample() calls: the cells of its segments
+        //  (fiber case mesh), hinges x[0..N], directions and lengths
+        //  (pointers valid until the next setFiber)
+        void setFiber
+        (
+            const labelUList& cells,
+            const fiberCore::Vector3* x,
+            const fiberCore::Vector3* p,
+            const double* l
+        ) const;
+
+        //- Sample n points into out through a, blended with b by weight
+        //  wb (b may be null: wb unused)
+        void sample
+        (
+            const interpolationModel& a,
+            const interpolationModel* b,
+            const scalar wb,
+            const fiberCore::Vector3* x,
+            const int n,
+            fiberCore::FlowSample* out
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

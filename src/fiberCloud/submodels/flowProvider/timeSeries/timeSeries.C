@@ -1,0 +1,138 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "timeSeries.H"
+#include "frozen.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace flowProviderModels
+{
+    defineTypeNameAndDebug(timeSeries, 0);
+    addToRunTimeSelectionTable(flowProviderModel, timeSeries, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+const Foam::flowLevel& Foam::flowProviderModels::timeSeries::level
+(
+    const label i,
+    const label keep
+) const
+{
+    for (label k = 0; k < 2; ++k)
+    {
+        if (held_[k] == i)
+        {
+            return level_[k]();
+        }
+    }
+    const label k = (keep >= 0 && held_[0] == keep) ? 1 : 0;
+    level_[k]->load(times_[i]);
+    held_[k] = i;
+    return level_[k]();
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::flowProviderModels::timeSeries::timeSeries
+(
+    const dictionary& dict,
+    const fvMesh& mesh,
+    const scalar rho
+)
+:
+    flowProviderModel(dict, typeName, mesh, rho),
+    caseDir_(flowCaseDir(coeffs_, mesh)),
+    held_{-1, -1}
+{
+    const word UName(coeffs_.getOrDefault<word>("U", "U"));
+    for (label k = 0; k < 2; ++k)
+    {
+        level_[k].reset(new flowLevel(caseDir_, UName, rho_, coeffs_));
+    }
+    times_ = level_[0]->times();
+    if (times_.size() < 2)
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "The flow case " << caseDir_ << " (keyword case) has "
+            << times_.size() << " written times: timeSeries needs at least"
+            << " two (frozen reads one)" << exit(FatalIOError);
+    }
+    Info<< "        case " << caseDir_ << ", field " << UName << ", "
+        << times_.size() << " times " << times_.first().name() << " .. "
+        << times_.last().name() << endl;
+
+    // The mesh of the first level locates the points
+    level(0, -1);
+    sampler_.reset(new flowSampler(level_[0]->mesh(), mesh));
+    Info<< "        flow mesh " << level_[0]->mesh().nCells() << " cells, "
+        << (sampler_->sameMesh() ? "the fiber case's mesh"
+            : "not the fiber case's mesh (octree search)")
+        << (level_[0]->twoPhase() ? "; two-phase mixture mu" : "") << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::flowProviderModels::timeSeries::~timeSeries()
+{
+    sampler_.clear();
+    level_[1].clear();
+    level_[0].clear();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::flowProviderModels::timeSeries::sample
+(
+    const fiberCore::Vector3* x,
+    int n,
+    double t,
+    fiberCore::FlowSample* out
+) const
+{
+    // Written times carry timePrecision digits: a relative tolerance
+    const scalar tol =
+        1e-9*max(mag(times_.last().value() - times_.first().value()), 1);
+    if
+    (
+        t < times_.first().value() - tol
+     || t > times_.last().value() + tol
+    )
+    {
+        FatalErrorInFunction
+            << "Fiber time " << t << " is outside the written times "
+            << times_.first().name() << " .. " << times_.last().name()
+            << " of the flow case " << caseDir_ << " (timeSeries): set the"
+            << " fiber case's startTime and endTime within them"
+            << exit(FatalError);
+    }
+
+    // The bracket [t_i, t_i+1] holding t
+    label i = 0;
+    while (i + 2 < times_.size() && t > times_[i + 1].value() + tol)
+    {
+        ++i;
+    }
+    const flowLevel& lo = level(i, i + 1);
+    const flowLevel& hi = level(i + 1, i);
+    const scalar w = min
+    (
+        max((t - lo.value())/(hi.value() - lo.value()), 0),
+        1
+    );
+    sampler_->sample(lo.interp(), &hi.interp(), w, x, n, out);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,148 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::flowProviderModels::timeSeries
+
+Description
+    A transient flow replayed from the written times of a finished run of
+    a separate case (pimpleFoam, interFoam, ...). At fiber time t the flow
+    is linear in time between the two written times t_i <= t <= t_i+1
+    that bracket it:
+        f(t) = (1 - w) f(t_i) + w f(t_i+1),   w = (t - t_i)/(t_i+1 - t_i),
+    for u, Omega, eta (and gradU): the samples of both levels are blended,
+    which equals sampling the blended fields as every interpolation model
+    is linear in the fields. At most two time levels are held: when t
+    passes t_i+1 the older level reads the next time. Each level is a
+    flowLevel (U, Omega = curl(U)/2, eta: single phase rho nu, or
+    interFoam's mixture mu at that time's alpha).
+
+    The fiber run's times are the flow case's times (the fiber case's
+    startTime and endTime must lie within the written times); a time
+    outside them stops the run. The mesh must be static (it is read once
+    per level).
+
+Usage
+    \verbatim
+    flowProvider
+    {
+        model       timeSeries;
+        timeSeriesCoeffs
+        {
+            case          "../transient";   // relative to this case
+            U             U;                // optional
+            interpolation cellPoint;        // optional: cellCentreGradient
+        }
+    }
+    \endverbatim
+
+    \table
+        Property | Description                          | Required | Default
+        case     | flow case directory (absolute or relative to the fiber case) | yes |
+        U        | name of the velocity field            | no      | U
+        interpolation | cellPoint or cellCentreGradient  | no      | cellPoint
+    \endtable
+
+SourceFiles
+    timeSeries.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef flowProviderModels_timeSeries_H
+#define flowProviderModels_timeSeries_H
+
+#include "flowProviderModel.H"
+#include "flowLevel.H"
+#include "flowSampler.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace flowProviderModels
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class timeSeries Declaration
+\*---------------------------------------------------------------------------*/
+
+class timeSeries
+:
+    public flowProviderModel
+{
+    // Private data
+
+        //- The flow case directory
+        fileName caseDir_;
+
+        //- Its written times (at least two)
+        instantList times_;
+
+        //- Two time levels, each with its own Time and mesh
+        mutable autoPtr<flowLevel> level_[2];
+
+        //- Index in times_ of the time each level holds (-1: none)
+        mutable label held_[2];
+
+        //- Point location on level 0's mesh
+        autoPtr<flowSampler> sampler_;
+
+
+    // Private Member Functions
+
+        //- The level holding times_[i], loading it if needed (never into
+        //  the level that holds keep)
+        const flowLevel& level(const label i, const label keep) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("timeSeries");
+
+
+    //- Construct from the "flowProvider" dictionary
+    timeSeries(const dictionary& dict, const fvMesh& mesh, const scalar rho);
+
+
+    //- Destructor
+    virtual ~timeSeries();
+
+
+    // Member Functions
+
+        void setFiber
+        (
+            const labelUList& cells,
+            const fiberCore::Vector3* x,
+            const fiberCore::Vector3* p,
+            const double* l
+        ) const override
+        {
+            sampler_->setFiber(cells, x, p, l);
+        }
+
+        label nOutside() const override
+        {
+            return sampler_->nOutside();
+        }
+
+        void sample
+        (
+            const fiberCore::Vector3* x,
+            int n,
+            double t,
+            fiberCore::FlowSample* out
+        ) const override;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace flowProviderModels
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,106 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::wallModel
+
+Description
+    Run-time selection of the fiber-wall interaction (MODEL.md "Contacts",
+    walls). Walls act through the contact model's excluded-volume law
+    (fiberCore::addWallLoads: cap against face at |G| = a, gap ratio
+    |G|/a - 1), so an active wall model needs an active contact model.
+    "none" has active() == false: no wall forces (a segment pushed beyond a
+    wall is then parked on the wall face, status 3, see fiberCloud).
+
+Usage
+    \verbatim
+    wall
+    {
+        model       wallPlanes;         // none | wallPlanes
+    }
+    \endverbatim
+    A missing "wall" dictionary means "none".
+
+SourceFiles
+    wallModel.C
+    wallModelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef wallModel_H
+#define wallModel_H
+
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+#include "polyMesh.H"
+#include "contact/WallContact.H"
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class wallModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class wallModel
+{
+protected:
+
+    //- The \<type\>Coeffs sub-dictionary (empty if absent)
+    const dictionary coeffs_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("wallModel");
+
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        wallModel,
+        dictionary,
+        (const dictionary& dict, const polyMesh& mesh),
+        (dict, mesh)
+    );
+
+
+    // Constructors
+
+        //- Construct from the concern's dictionary and the model name
+        wallModel(const dictionary& dict, const word& type);
+
+        //- Select from the "wall" sub-dictionary of dict (absent:
+        //  "none")
+        static autoPtr<wallModel> New(const dictionary& dict, const polyMesh& mesh);
+
+
+    //- Destructor
+    virtual ~wallModel() = default;
+
+
+    // Member Functions
+
+        //- False only for "none": the cloud then skips the concern
+        virtual bool active() const
+        {
+            return true;
+        }
+
+        //- The wall planes (normals into the fluid)
+        virtual const std::vector<fiberCore::WallPlane>& planes() const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

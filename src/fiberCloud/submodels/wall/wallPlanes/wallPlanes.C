@@ -1,0 +1,126 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "wallPlanes.H"
+#include "addToRunTimeSelectionTable.H"
+#include "MinMax.H"
+#include "wallPolyPatch.H"
+#include "SubField.H"
+#include "DynamicList.H"
+#include "wordRes.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace wallModels
+{
+    defineTypeNameAndDebug(wallPlanes, 0);
+    addToRunTimeSelectionTable(wallModel, wallPlanes, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::wallModels::wallPlanes::wallPlanes(const dictionary& dict, const polyMesh& mesh)
+:
+    wallModel(dict, typeName)
+{
+    const scalar tol =
+        coeffs_.getCheckOrDefault<scalar>("planarTol", 1e-8, scalarMinMax::ge(0))
+       *mag(mesh.bounds().span());
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+
+    labelList ids;
+    if (coeffs_.found("patches"))
+    {
+        ids = pbm.patchSet(coeffs_.get<wordRes>("patches")).sortedToc();
+    }
+    else
+    {
+        forAll(pbm, patchi)
+        {
+            if (isA<wallPolyPatch>(pbm[patchi]))
+            {
+                ids.append(patchi);
+            }
+        }
+    }
+
+    for (const label patchi : ids)
+    {
+        // Group the faces into planes: same unit normal (to 1e-8) and same
+        // offset n.x (to tol); each group gives one plane through its
+        // area-weighted centre. A flat patch gives one plane, the walls of
+        // a box in one patch give six
+        const polyPatch& pp = pbm[patchi];
+        const vectorField Sf(pp.faceAreas());
+        const vectorField Cf(pp.faceCentres());
+        DynamicList<vector> normals;
+        DynamicList<vector> sumACf;
+        DynamicList<scalar> sumA;
+        forAll(pp, facei)
+        {
+            const scalar A = mag(Sf[facei]);
+            const vector n = -Sf[facei]/A;
+            label g = 0;
+            for (; g < normals.size(); ++g)
+            {
+                if
+                (
+                    mag(n - normals[g]) < 1e-8
+                 && mag(((Cf[facei] - sumACf[g]/sumA[g]) & n)) < tol
+                )
+                {
+                    break;
+                }
+            }
+            if (g == normals.size())
+            {
+                normals.append(n);
+                sumACf.append(Zero);
+                sumA.append(0);
+            }
+            sumACf[g] += A*Cf[facei];
+            sumA[g] += A;
+        }
+
+        forAll(normals, g)
+        {
+            const vector& n = normals[g];
+            const point c = sumACf[g]/sumA[g];
+            const scalar inside = min((mesh.cellCentres() - c) & n);
+            if (inside < -tol)
+            {
+                FatalIOErrorInFunction(coeffs_)
+                    << "cell centres lie up to " << -inside << " m behind"
+                    << " the plane " << c << ", normal " << n << " of wall"
+                    << " patch " << pp.name() << ": wallPlanes acts through"
+                    << " infinite planes and needs a convex set of walls"
+                    << exit(FatalIOError);
+            }
+            planes_.push_back
+            (
+                fiberCore::WallPlane
+                {
+                    fiberCore::Vector3(c.x(), c.y(), c.z()),
+                    fiberCore::Vector3(n.x(), n.y(), n.z())
+                }
+            );
+            Info<< "    wallPlanes: patch " << pp.name() << ", point " << c
+                << ", normal " << n << endl;
+        }
+    }
+    if (planes_.size() > 64)
+    {
+        WarningInFunction
+            << planes_.size() << " wall planes (curved walls?): every segment"
+            << " is tested against every plane each step" << endl;
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,83 @@
+#!/bin/bash
+# flowProvider frozen on an interFoam-style two-phase case: the
+# poiseuilleInterpolation channel (N 11) with constant/transportProperties
+# of two phases (water: nu 1e-6, rho 1000; air: nu 1.48e-5, rho 1) and
+# alpha.water = 1 below y = 0 (setFields). The viscosity must be
+# incompressibleTwoPhaseMixture's mu = alpha rho1 nu1 + (1 - alpha) rho2 nu2,
+# i.e. rho_k nu_k in each phase, whatever the cloud's material rho (1000
+# here, which would give 1.48e-2 Pa s in the air). Two rods, one in each
+# phase, are moved for 1 s (the run must work with a two-phase eta).
+. "$(dirname "$0")/../caseFunctions.sh" "$1"
+
+requireTools blockMesh setFields foamDictionary fiberSeed fiberFoam
+freshCase "$testDir/../poiseuilleInterpolation"
+cp "$testDir/transportProperties" "$testDir/setFieldsDict" "$testDir/alpha.water" .
+
+cp -r channel twoPhase
+(
+    cd twoPhase || exit 1
+    mkdir -p 0
+    "$PYTHON" ../setup.py mesh 11 . || fail "setup.py mesh"
+    runStep blockMesh
+    "$PYTHON" ../setup.py U 11 . || fail "setup.py U"
+    cp ../transportProperties constant/
+    cp ../setFieldsDict system/
+    cp ../alpha.water 0/
+    runStep setFields
+) || fail "twoPhase"
+
+dir=fibers
+(
+    cd "$dir" || exit 1
+    cp -r ../twoPhase/constant/polyMesh constant/
+    "$PYTHON" ../setup.py rods > constant/fibers.csv || fail "setup.py rods"
+    foamDictionary -entry flowProvider/frozenCoeffs/case -set '"../twoPhase"' \
+        constant/fiberCloudProperties >/dev/null || fail "case"
+    foamDictionary -entry endTime -set 1 system/controlDict >/dev/null || fail "endTime"
+    foamDictionary -entry writeInterval -set 1 system/controlDict >/dev/null || fail "writeInterval"
+    runStep fiberSeed
+    runStep fiberFoam
+) || fail "$dir"
+
+line=$(grep "two-phase mixture mu" fibers/log.fiberFoam) \
+    || fail "frozen did not report a two-phase mixture viscosity"
+echo "$line"
+"$PYTHON" - "$line" <<'PY' || fail "eta range"
+import re, sys
+lo, hi = (float(v) for v in re.search(r"eta (\S+) \.\. (\S+) Pa s", sys.argv[1]).groups())
+want = (1*1.48e-5, 1000*1e-6)       # rho_air nu_air, rho_water nu_water
+print(f"eta in the air {lo:.6g} (rho2 nu2 {want[0]:g}), in the water {hi:.6g} (rho1 nu1 {want[1]:g})")
+# alpha is exactly 0 or 1 in every cell: mu is rho_k nu_k to roundoff
+# (the log prints 6 digits)
+ok = abs(lo/want[0] - 1) < 1e-5 and abs(hi/want[1] - 1) < 1e-5
+sys.exit(0 if ok else 1)
+PY
+# The same case inside interFoam: the fiberCloud function object with
+# flowProvider live must find the solver's incompressibleTwoPhaseMixture
+# (eta = rho_k nu_k in the phases, not material rho x nu) and advance the
+# rods over 10 solver steps, writing them at the end time
+requireTools interFoam
+cp -r twoPhase live-case
+(
+    cd live-case || exit 1
+    cp "$testDir/live/p_rgh" 0/
+    cp "$testDir/live/g" "$testDir/live/turbulenceProperties" constant/
+    cp "$testDir/live/fvSchemes" "$testDir/live/fvSolution" system/
+    for e in "application interFoam" "endTime 0.01" "deltaT 0.001" \
+             "writeControl runTime" "writeInterval 0.01" "maxCo 1" "maxAlphaCo 1"
+    do
+        foamDictionary -entry "${e%% *}" -set "${e#* }" system/controlDict >/dev/null \
+            || fail "controlDict ${e%% *}"
+    done
+    cat "$testDir/../functionObject/functions" >> system/controlDict
+    cp ../fibers/system/fiberSeedDict system/
+    cp ../fibers/constant/fiberCloudProperties ../fibers/constant/fibers.csv constant/
+    foamDictionary -entry flowProvider -set "{ model live; liveCoeffs { interpolation cellCentreGradient; } }" \
+        constant/fiberCloudProperties >/dev/null || fail "flowProvider live"
+    runStep fiberSeed
+    runStep interFoam
+    grep -q "flowProvider live: eta 1.48e-05 .. 0.001 Pa s (two-phase mixture mu)" log.interFoam \
+        || { grep "flowProvider live" log.interFoam; fail "interFoam: live did not report the mixture eta 1.48e-05 .. 0.001"; }
+    [ -f 0.01/lagrangian/fiberCloud/positions ] || fail "interFoam: no fibers written at 0.01"
+) || fail "live-case"
+echo "interFoamMixture: passed"
