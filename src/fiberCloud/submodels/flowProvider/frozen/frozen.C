@@ -96,7 +96,7 @@ Foam::flowProviderModels::frozen::frozen
     const scalar rho
 )
 :
-    flowProviderModel(dict, typeName, mesh, rho),
+    sampledFlowProvider(dict, typeName, mesh, rho),
     caseDir_(flowCaseDir(coeffs_, mesh))
 {
     const word UName(coeffs_.getOrDefault<word>("U", "U"));

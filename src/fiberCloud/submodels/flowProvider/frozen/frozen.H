@@ -50,9 +50,8 @@ SourceFiles
 #ifndef flowProviderModels_frozen_H
 #define flowProviderModels_frozen_H
 
-#include "flowProviderModel.H"
+#include "sampledFlowProvider.H"
 #include "flowLevel.H"
-#include "flowSampler.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -72,7 +71,7 @@ fileName flowCaseDir(const dictionary& coeffs, const fvMesh& fiberMesh);
 
 class frozen
 :
-    public flowProviderModel
+    public sampledFlowProvider
 {
     // Private data
 
@@ -82,8 +81,6 @@ class frozen
         //- The flow at the chosen time
         autoPtr<flowLevel> level_;
 
-        //- Point location on its mesh
-        autoPtr<flowSampler> sampler_;
 
 
     // Private Member Functions
@@ -107,22 +104,6 @@ public:
 
 
     // Member Functions
-
-        void setFiber
-        (
-            const labelUList& cells,
-            const fiberCore::Vector3* x,
-            const fiberCore::Vector3* p,
-            const double* l
-        ) const override
-        {
-            sampler_->setFiber(cells, x, p, l);
-        }
-
-        label nOutside() const override
-        {
-            return sampler_->nOutside();
-        }
 
         void sample
         (

@@ -98,7 +98,7 @@ Foam::flowProviderModels::live::live
     const scalar rho
 )
 :
-    flowProviderModel(dict, typeName, mesh, rho),
+    sampledFlowProvider(dict, typeName, mesh, rho),
     UName_(coeffs_.getOrDefault<word>("U", "U")),
     timeIndex_(-1),
     reported_(false)

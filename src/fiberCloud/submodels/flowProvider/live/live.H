@@ -47,8 +47,7 @@ SourceFiles
 #ifndef flowProviderModels_live_H
 #define flowProviderModels_live_H
 
-#include "flowProviderModel.H"
-#include "flowSampler.H"
+#include "sampledFlowProvider.H"
 #include "interpolationModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -64,7 +63,7 @@ namespace flowProviderModels
 
 class live
 :
-    public flowProviderModel
+    public sampledFlowProvider
 {
     // Private data
 
@@ -74,8 +73,6 @@ class live
         //- The interpolation model (rebound at each new time step)
         mutable autoPtr<interpolationModel> interp_;
 
-        //- Point location on the solver's mesh
-        autoPtr<flowSampler> sampler_;
 
         //- Omega and eta of the current step
         mutable autoPtr<volVectorField> Omega_;
@@ -109,22 +106,6 @@ public:
 
 
     // Member Functions
-
-        void setFiber
-        (
-            const labelUList& cells,
-            const fiberCore::Vector3* x,
-            const fiberCore::Vector3* p,
-            const double* l
-        ) const override
-        {
-            sampler_->setFiber(cells, x, p, l);
-        }
-
-        label nOutside() const override
-        {
-            return sampler_->nOutside();
-        }
 
         void sample
         (

@@ -50,7 +50,7 @@ Foam::flowProviderModels::timeSeries::timeSeries
     const scalar rho
 )
 :
-    flowProviderModel(dict, typeName, mesh, rho),
+    sampledFlowProvider(dict, typeName, mesh, rho),
     caseDir_(flowCaseDir(coeffs_, mesh)),
     held_{-1, -1}
 {

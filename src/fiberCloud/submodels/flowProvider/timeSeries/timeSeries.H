@@ -52,9 +52,8 @@ SourceFiles
 #ifndef flowProviderModels_timeSeries_H
 #define flowProviderModels_timeSeries_H
 
-#include "flowProviderModel.H"
+#include "sampledFlowProvider.H"
 #include "flowLevel.H"
-#include "flowSampler.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -69,7 +68,7 @@ namespace flowProviderModels
 
 class timeSeries
 :
-    public flowProviderModel
+    public sampledFlowProvider
 {
     // Private data
 
@@ -85,8 +84,6 @@ class timeSeries
         //- Index in times_ of the time each level holds (-1: none)
         mutable label held_[2];
 
-        //- Point location on level 0's mesh
-        autoPtr<flowSampler> sampler_;
 
 
     // Private Member Functions
@@ -111,22 +108,6 @@ public:
 
 
     // Member Functions
-
-        void setFiber
-        (
-            const labelUList& cells,
-            const fiberCore::Vector3* x,
-            const fiberCore::Vector3* p,
-            const double* l
-        ) const override
-        {
-            sampler_->setFiber(cells, x, p, l);
-        }
-
-        label nOutside() const override
-        {
-            return sampler_->nOutside();
-        }
 
         void sample
         (
