@@ -10,6 +10,7 @@ endfunction()
 
 fiberfoam_case_test(fiberSegmentIO fiberSegmentIO/run.sh foam)
 fiberfoam_case_test(setupModes setupModes/run.sh foam)
+fiberfoam_case_test(frozenViscosity frozenViscosity/run.sh case)
 fiberfoam_case_test(fibersInBox fibersInBox/run.sh case)
 fiberfoam_case_test(fiberSeed fiberSeed/run.sh case)
 fiberfoam_case_test(fiberPostProcess fiberPostProcess/run.sh case)
