@@ -5,6 +5,7 @@
 
 #include "periodicShifts.H"
 #include "cyclicPolyPatch.H"
+#include "processorPolyPatch.H"
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
@@ -15,6 +16,19 @@ Foam::List<Foam::vector> Foam::periodicShifts(const polyMesh& mesh)
     for (const polyPatch& pp : mesh.boundaryMesh())
     {
         const auto* cpp = isA<cyclicPolyPatch>(pp);
+        if (pp.coupled() && !isA<processorPolyPatch>(pp) && (!cpp || !cpp->parallel()))
+        {
+            // The chains are unwrapped by translations only: a rotational
+            // cyclic would need the directions, rates and flow samples
+            // rotated too, and a cyclicAMI its own point mapping. Stop
+            // rather than park the segments that cross it
+            FatalErrorInFunction
+                << "fiberCloud: patch " << pp.name() << " of type "
+                << pp.type() << (cpp ? " (rotational)" : "")
+                << " is not supported: periodic fibers need a translational"
+                << " cyclic (transform translational or coincidentFullMatch"
+                << " with parallel planes)" << exit(FatalError);
+        }
         if (!cpp || !cpp->separated() || cpp->separation().empty())
         {
             continue;

@@ -10,8 +10,9 @@ Description
     pair back into a mesh: +- the separation vector of each separated
     cyclic patch, and the sums of two such vectors of different
     directions (a box periodic in two or three directions). Empty when
-    the mesh has no separated cyclic patches. Rotational cyclics are not
-    handled (a point beyond one counts as outside the mesh).
+    the mesh has no separated cyclic patches. Rotational cyclics and other
+    coupled patches that are not processor patches (cyclicAMI, ...) stop
+    the run with a FatalError naming the patch: they are not handled.
 
     The fiber chains are kept unwrapped (each fiber continuous from its
     first hinge); a segment centre or a flow sample point that lies
