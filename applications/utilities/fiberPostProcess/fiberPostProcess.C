@@ -22,7 +22,9 @@ Description
          which is x_N - x_0 for a connected chain) and
          diameter [m]. ASCII XML, Float64 points (17 digits);
 
-      2. Eulerian fields on the mesh, in the time directory:
+      2. Eulerian fields on the mesh, in the time directory (computed by
+         fiberEulerianFields, as fiberCloud writes them at write times;
+         named <field>.<cloud> for a cloud other than fiberCloud):
          - fiberA (volSymmTensorField): sum_s l_s p_s p_s / sum_s l_s over
            the segments s whose centre lies in the cell; zero where no
            centre lies;
@@ -96,7 +98,7 @@ Usage
 #include "OFstream.H"
 #include "ListListOps.H"
 #include "foamVtkSeriesWriter.H"
-#include "zeroGradientFvPatchFields.H"
+#include "fiberEulerianFields.H"
 
 #include <algorithm>
 #include <limits>
@@ -724,74 +726,14 @@ int main(int argc, char *argv[])
         fiberCloud segmentCloud(mesh, cloudName);
 
         // ---- Eulerian fields (each processor its own cells) --------------
-        volSymmTensorField fiberA
-        (
-            IOobject
-            (
-                "fiberA",
-                runTime.timeName(),
-                mesh,
-                IOobject::NO_READ,
-                IOobject::NO_WRITE
-            ),
-            mesh,
-            dimensionedSymmTensor(dimless, Zero),
-            zeroGradientFvPatchSymmTensorField::typeName
-        );
-        volScalarField fiberVolumeFraction
-        (
-            IOobject
-            (
-                "fiberVolumeFraction",
-                runTime.timeName(),
-                mesh,
-                IOobject::NO_READ,
-                IOobject::NO_WRITE
-            ),
-            mesh,
-            dimensionedScalar(dimless, Zero),
-            zeroGradientFvPatchScalarField::typeName
-        );
-        scalarField cellLength(mesh.nCells(), Zero);
-        scalar fiberVolume = 0;
-
-        for (const fiberSegment& seg : segmentCloud)
-        {
-            const label celli = seg.cell();
-            const scalar l = seg.length();
-            const scalar v =
-                0.25*constant::mathematical::pi*sqr(seg.diameter())*l;
-            fiberA.primitiveFieldRef()[celli] += l*sqr(seg.direction());
-            cellLength[celli] += l;
-            fiberVolumeFraction.primitiveFieldRef()[celli] += v;
-            fiberVolume += v;
-        }
-        // The fiber-length-weighted domain mean of fiberA, before the
-        // division: sum_c L_c A_c / sum_c L_c = sum_s l_s p_s p_s / sum l_s
-        const scalar sumCellLength = gSum(cellLength);
-        const symmTensor meanFiberA
-        (
-            sumCellLength > 0
-          ? symmTensor(gSum(fiberA.primitiveField())/sumCellLength)
-          : symmTensor(Zero)
-        );
-        label nOccupied = 0;
-        forAll(cellLength, celli)
-        {
-            if (cellLength[celli] > 0)
-            {
-                fiberA.primitiveFieldRef()[celli] /= cellLength[celli];
-                ++nOccupied;
-            }
-        }
-        fiberVolumeFraction.primitiveFieldRef() /= mesh.V();
-        fiberA.correctBoundaryConditions();
-        fiberVolumeFraction.correctBoundaryConditions();
-        fiberA.write();
+        const fiberEulerianFields eulerian(segmentCloud);
+        const volScalarField& fiberVolumeFraction = eulerian.volumeFraction();
+        eulerian.A().write();
         fiberVolumeFraction.write();
 
-        reduce(fiberVolume, sumOp<scalar>());
-        reduce(nOccupied, sumOp<label>());
+        const scalar fiberVolume = eulerian.fiberVolume();
+        const label nOccupied = eulerian.nOccupied();
+        const symmTensor& meanFiberA = eulerian.meanA();
         const scalar domainVolume = gSum(mesh.V());
         const scalar meanVolumeFraction =
             gSum(fiberVolumeFraction.primitiveField()*mesh.V())/domainVolume;
@@ -928,8 +870,9 @@ int main(int argc, char *argv[])
                 << "    fiberVolumeFraction: domain mean "
                 << meanVolumeFraction << ", max " << maxVolumeFraction
                 << ", " << nOccupied << " cells with fibers" << nl
-                << "    wrote " << vtkDir/vtpName << ", fiberA,"
-                << " fiberVolumeFraction and " << statsDir << nl << endl;
+                << "    wrote " << vtkDir/vtpName << ", " << eulerian.A().name()
+                << ", " << fiberVolumeFraction.name() << " and " << statsDir
+                << nl << endl;
         }
         ++nDone;
     }

@@ -22,6 +22,7 @@
 #include "geometry/ClosestPoints.H"
 #include "neighbour/VerletList.H"
 #include "periodicShifts.H"
+#include "fiberEulerianFields.H"
 #include <algorithm>
 #include <map>
 
@@ -108,8 +109,11 @@ void Foam::fiberCloud::readProperties()
     (
         "orientationInterval", 0, labelMinMax::ge(0)
     );
+    eulerianFields_ = fiberEulerianFields::select(dict);
     Info<< "    logInterval " << logInterval_ << ", orientationInterval "
-        << orientationInterval_ << nl << endl;
+        << orientationInterval_ << ", eulerianFields "
+        << flatOutput(eulerianFields_)
+        << nl << endl;
 
     stepper_.reset
     (
@@ -913,6 +917,11 @@ void Foam::fiberCloud::evolve()
 void Foam::fiberCloud::writeFields() const
 {
     Cloud<fiberSegment>::writeFields();
+    if (eulerianFields_.size())
+    {
+        // Computed at the write only: nothing is kept between write times
+        fiberEulerianFields::write(*this, eulerianFields_);
+    }
     if (!stepper_)
     {
         return;

@@ -103,6 +103,7 @@ Usage
     }
     logInterval         100;    // progress line every 100 steps
     orientationInterval 10;     // postProcessing/<cloudName>/<startTime>/orientations.dat
+    eulerianFields (fiberA fiberVolumeFraction);    // at write times
     \endverbatim
 
     \table
@@ -120,6 +121,7 @@ Usage
         breakage      | breakageModel (none criticalAngle)   | no       | none
         logInterval   | steps between progress lines         | no       | 100
         orientationInterval | steps between orientation records (0: off) | no | 0
+        eulerianFields | fields written at write times (fiberEulerianFields) | no | ()
     \endtable
     The diameter d is per segment (the particle field); the segments of
     one fiber must share it.
@@ -252,6 +254,10 @@ class fiberCloud
 
         //- Translations of the mesh's periodic (cyclic) patch pairs
         List<vector> shifts_;
+
+        //- Eulerian fields written at write times (keyword eulerianFields,
+        //  see fiberEulerianFields; empty: none)
+        wordList eulerianFields_;
 
 
     // Private Member Functions
