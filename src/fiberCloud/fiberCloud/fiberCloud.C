@@ -23,6 +23,7 @@
 #include "neighbour/VerletList.H"
 #include "periodicShifts.H"
 #include <algorithm>
+#include <cstdio>
 #include <map>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -52,6 +53,33 @@ namespace
     Foam::vector toFoam(const fiberCore::Vector3& v)
     {
         return Foam::vector(v.x(), v.y(), v.z());
+    }
+
+    //- Time's time-name precision (a protected static: read through a
+    //  derived class, never instantiated)
+    struct timePrecision : public Foam::Time
+    {
+        static int get()
+        {
+            return precision_;
+        }
+    };
+
+    //- The clock as a hex float (exact; written beside the 17 digits for
+    //  whoever reads the state by eye)
+    std::string hexClock(const double t)
+    {
+        char buf[64];
+        std::snprintf(buf, sizeof(buf), "%a", t);
+        return buf;
+    }
+
+    //- A time with 17 significant digits (round trip), for messages
+    std::string digits17(const double t)
+    {
+        char buf[64];
+        std::snprintf(buf, sizeof(buf), "%.17g", t);
+        return buf;
     }
 }
 
@@ -143,9 +171,58 @@ void Foam::fiberCloud::readState()
         nBroken_ = state.get<label>("nBroken");
         nRemoved_ = state.get<label>("nRemoved");
         lRef_ = state.get<scalar>("lRef");
+        // The clock (written by this build; older states have none)
+        restored_ = state.readIfPresent("time", time_);
+        state.readIfPresent("deltaT", lastDeltaT_);
         Info<< "fiberCloud " << name() << ": restart state from "
             << state.objectPath() << ": step " << totalSteps_
-            << ", next fiber id " << nextFiberId_ << nl << endl;
+            << ", next fiber id " << nextFiberId_;
+        if (restored_)
+        {
+            Info<< ", clock " << hexClock(time_).c_str() << " = "
+                << digits17(time_).c_str() << " s (time name "
+                << mesh_.time().timeName() << ", difference "
+                << time_ - mesh_.time().value() << " s)";
+        }
+        else
+        {
+            Info<< ", no clock (state of an older build): the time name's"
+                << " value is used";
+        }
+        Info<< nl << endl;
+        checkClock(mesh_.time().value(), "at the restart");
+    }
+}
+
+
+void Foam::fiberCloud::checkClock
+(
+    const scalar runTimeValue,
+    const char* where
+) const
+{
+    // A time name carries Time::precision() significant digits (general
+    // format): rounding up to half a unit of its last digit, and Time
+    // accepts a name within min(10^-precision, 0.1 deltaT) of the value
+    const scalar t = max(mag(time_), mag(runTimeValue));
+    const scalar dt = mag(mesh_.time().deltaTValue());
+    const int digits = timePrecision::get();
+    // (plus the roundoff of the two sums of the deltaTs since)
+    const scalar tol =
+        0.5*pow(10.0, 1 - digits)*t + pow(10.0, -digits)
+      + (16 + nEvolve_)*SMALL*(t + dt);
+    if (mag(time_ - runTimeValue) > tol)
+    {
+        FatalErrorInFunction
+            << "Cloud " << name() << ": its clock " << digits17(time_).c_str()
+            << " s (uniform/lagrangian/" << name() << "/fiberCloudState)"
+            << " and the case's time " << digits17(runTimeValue).c_str() << " s "
+            << where << " differ by " << time_ - runTimeValue << " s, more"
+            << " than the rounding of the time name (" << tol << " s)." << nl
+            << "    The state belongs to another time (copied time"
+            << " directory?) or the case's deltaT was changed outside"
+            << " the time loop: remove fiberCloudState's entry time to"
+            << " restart at the time name's value" << exit(FatalError);
     }
 }
 
@@ -720,13 +797,20 @@ Foam::fiberCloud::fiberCloud
     logInterval_(100),
     orientationInterval_(0),
     nSteps_(0),
+    nEvolve_(0),
     totalSteps_(0),
     nextFiberId_(0),
     nBroken_(0),
     nRemoved_(0),
     lRef_(0),
+    time_(mesh.time().value()),
+    lastDeltaT_(mesh.time().deltaTValue()),
+    restored_(false),
     nContacts_(0),
     nWallContacts_(0),
+    nFibersNow_(0),
+    nSegmentsNow_(0),
+    maxAngle_(0),
     lastLog_(std::chrono::steady_clock::now())
 {
     if (readFields)
@@ -818,20 +902,13 @@ Foam::scalar Foam::fiberCloud::totalLength() const
 }
 
 
-void Foam::fiberCloud::evolve()
+void Foam::fiberCloud::fiberStep
+(
+    const scalar t0,
+    const scalar dt
+)
 {
-    if (!stepper_)
-    {
-        FatalErrorInFunction
-            << "Cloud " << name() << " was constructed without dynamics"
-            << abort(FatalError);
-    }
-
-    const Time& runTime = mesh_.time();
-    const scalar dt = runTime.deltaTValue();
-    const scalar t0 = runTime.value() - dt;
     ++totalSteps_;
-
     gather();
     if (nSteps_ == 0)
     {
@@ -850,12 +927,51 @@ void Foam::fiberCloud::evolve()
     {
         breakFibers();
     }
-    const label nFibersNow = fibers_->nFibers();
-    const label nSegmentsNow = fibers_->nSegments();
-    const scalar maxAngle = maxHingeAngle();
-    const label removedBefore = nRemoved_;
-    scatter(runTime.value());
+    nFibersNow_ = fibers_->nFibers();
+    nSegmentsNow_ = fibers_->nSegments();
+    maxAngle_ = maxHingeAngle();
+    scatter(t0 + dt);
     ++nSteps_;
+}
+
+
+void Foam::fiberCloud::evolve(const label nSubCycles)
+{
+    if (!stepper_)
+    {
+        FatalErrorInFunction
+            << "Cloud " << name() << " was constructed without dynamics"
+            << abort(FatalError);
+    }
+
+    const Time& runTime = mesh_.time();
+    const scalar dt = runTime.deltaTValue();
+
+    // The step starts at the cloud's clock; uninterrupted it equals
+    // runTime.value() - deltaT before the increment to the bit, after a
+    // restart it is the exact time the time name was rounded from
+    const scalar t0 = time_;
+    checkClock(runTime.value() - dt, "at the start of the step");
+
+    // nSubCycles equal fiber steps, each sampling the flow at its own
+    // start time t0 + k h
+    const label nSub = max(nSubCycles, label(1));
+    const scalar h = dt/nSub;
+    const label removedBefore = nRemoved_;
+    for (label k = 0; k < nSub; ++k)
+    {
+        fiberStep(k == 0 ? t0 : t0 + k*h, h);
+    }
+
+    // The clock advances as Time::operator++ advances its value (the sum
+    // value + deltaT, reset to 0 next to 0), whatever the sub-steps
+    time_ = t0 + dt;
+    if (mag(time_) < 10*SMALL*dt)
+    {
+        time_ = 0;
+    }
+    lastDeltaT_ = dt;
+    ++nEvolve_;
 
     // The next step after a write rebuilds the neighbour list, as a
     // restart from this time does: both then sum the contact forces in
@@ -865,11 +981,11 @@ void Foam::fiberCloud::evolve()
         work_->verlet->requestRebuild();
     }
 
-    if (orientationInterval_ > 0 && nSteps_ % orientationInterval_ == 0)
+    if (orientationInterval_ > 0 && nEvolve_ % orientationInterval_ == 0)
     {
-        writeOrientations(runTime.value());
+        writeOrientations(time_);
     }
-    if (nSteps_ % logInterval_ == 0)
+    if (nEvolve_ % logInterval_ == 0)
     {
         const auto now = std::chrono::steady_clock::now();
         const scalar wall =
@@ -879,8 +995,8 @@ void Foam::fiberCloud::evolve()
         const scalar left =
             wall*max(0, runTime.endTime().value() - runTime.value())/dt;
         Info<< "fiberCloud " << name() << ": time " << runTime.timeName()
-            << ", fibers " << nFibersNow - (nRemoved_ - removedBefore)
-            << ", segments " << nSegmentsNow
+            << ", fibers " << nFibersNow_ - (nRemoved_ - removedBefore)
+            << ", segments " << nSegmentsNow_
             << ", contacts " << nContacts_;
         if (wall_->active())
         {
@@ -892,10 +1008,15 @@ void Foam::fiberCloud::evolve()
                 << ")";
         }
         Info<< ", broken hinges " << nBroken_
-            << ", max hinge angle " << maxAngle << " rad"
+            << ", max hinge angle " << maxAngle_ << " rad"
             << ", wall time per step " << wall << " s ("
-            << (wall > 0 ? nSegmentsNow/wall : 0) << " segment-steps/s)"
-            << ", estimated time left " << left << " s";
+            << (wall > 0 ? nSub*nSegmentsNow_/wall : 0)
+            << " segment-steps/s)";
+        if (nSub > 1)
+        {
+            Info<< " in " << nSub << " sub-cycles";
+        }
+        Info<< ", estimated time left " << left << " s";
         if (nRemoved_)
         {
             Info<< ", fibers left through outlets " << nRemoved_;
@@ -938,6 +1059,9 @@ void Foam::fiberCloud::writeFields() const
     state.add("nBroken", nBroken_);
     state.add("nRemoved", nRemoved_);
     state.add("lRef", lRef_);
+    state.add("time", time_);
+    state.add("deltaT", lastDeltaT_);
+    state.add("timeHex", string(hexClock(time_)));
     const unsigned prec = IOstream::defaultPrecision(17);
     state.regIOobject::writeObject
     (

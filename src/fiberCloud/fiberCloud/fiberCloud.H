@@ -63,7 +63,12 @@ Description
     Restart: every field and counter the step depends on is written (the
     particle fields v, w, vHist, wHist, hasHistory, family, familyIndex,
     status and uniform/lagrangian/<cloud>/fiberCloudState: totalSteps,
-    nextFiberId, nBroken, nRemoved, lRef); the neighbour list is rebuilt
+    nextFiberId, nBroken, nRemoved, lRef, and the cloud's clock time and
+    deltaT with 17 digits). The flow is sampled at the cloud's clock, not
+    at runTime.value(): after a restart runTime.value() is the time name
+    read back (timePrecision digits), the clock is the exact sum of the
+    deltaTs of the uninterrupted run; a clock that disagrees with the
+    time by more than the name's rounding stops the run. The neighbour list is rebuilt
     on the first step and on the step after every write, so a restart from
     a binary write reproduces the uninterrupted run bit for bit. Not in
     this build: parallel runs (fiberFoam -parallel stops with a message).
@@ -222,8 +227,9 @@ class fiberCloud
         label logInterval_;
         label orientationInterval_;
 
-        //- Steps taken by evolve() in this run
+        //- Fiber steps (sub-steps included) and evolve() calls in this run
         label nSteps_;
+        label nEvolve_;
 
         // Restart state (uniform/lagrangian/<cloud>/fiberCloudState)
 
@@ -240,9 +246,26 @@ class fiberCloud
             //- Reference segment length of the contact defaults [m]
             scalar lRef_;
 
+            //- The cloud's clock: the time the fibers are at [s], advanced
+            //  by the case's deltaT as Time::operator++ advances its value
+            //  (written with 17 digits: a restart continues at exactly the
+            //  times of the uninterrupted run, whatever the time name)
+            scalar time_;
+
+            //- The case's deltaT of the last step [s] (17 digits)
+            scalar lastDeltaT_;
+
+            //- The clock and deltaT came from fiberCloudState
+            bool restored_;
+
         //- Fiber-pair and wall contacts of the last step
         label nContacts_;
         label nWallContacts_;
+
+        //- Fibers, segments and largest hinge angle of the last step
+        label nFibersNow_;
+        label nSegmentsNow_;
+        scalar maxAngle_;
 
         //- Wall clock at the last progress line
         std::chrono::steady_clock::time_point lastLog_;
@@ -277,6 +300,14 @@ class fiberCloud
 
         //- Advance fibers_ from t0 by dt
         void step(const scalar t0, const scalar dt);
+
+        //- One fiber step from t0 by dt: gather, contacts, step,
+        //  breakage, scatter
+        void fiberStep(const scalar t0, const scalar dt);
+
+        //- Stop if the cloud's clock and runTime disagree beyond the
+        //  rounding of the time name (where: what was compared)
+        void checkClock(const scalar runTimeValue, const char* where) const;
 
         //- Cut over-critical hinges (breakage model's period)
         void breakFibers();
@@ -356,9 +387,29 @@ public:
         //- Total axis length of all segments (over all processors) [m]
         scalar totalLength() const;
 
-        //- Advance the fibers by one time step: from time - deltaT to
-        //  the current time (call after the time increment)
-        void evolve();
+        //- Advance the fibers by one time step of the case, deltaT, from
+        //  the cloud's clock (= time - deltaT to rounding) to the current
+        //  time (call after the time increment), in nSubCycles equal
+        //  fiber steps, each sampling the flow at its own start time
+        void evolve(const label nSubCycles = 1);
+
+        //- The cloud's clock [s] (the exact time of the fibers)
+        scalar clock() const
+        {
+            return time_;
+        }
+
+        //- The clock and the last deltaT were read from fiberCloudState
+        bool restored() const
+        {
+            return restored_;
+        }
+
+        //- The case's deltaT of the last step (or the restart state's)
+        scalar lastDeltaT() const
+        {
+            return lastDeltaT_;
+        }
 
         //- Write the particle fields and, with dynamics, the restart
         //  state uniform/lagrangian/<cloudName>/fiberCloudState
