@@ -6,6 +6,8 @@
 #include "fiberCloudFunctionObject.H"
 #include "addToRunTimeSelectionTable.H"
 #include "IOdictionary.H"
+#include <cmath>
+#include <cstdio>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -24,6 +26,18 @@ namespace functionObjects
 }
 
 
+namespace
+{
+    //- 17 significant digits (round trip), for messages
+    std::string full(const double t)
+    {
+        char buf[64];
+        std::snprintf(buf, sizeof(buf), "%.17g", t);
+        return buf;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::fiberCloudFunctionObject::fiberCloudFunctionObject
@@ -33,7 +47,9 @@ Foam::functionObjects::fiberCloudFunctionObject::fiberCloudFunctionObject
     const dictionary& dict
 )
 :
-    fvMeshFunctionObject(name, runTime, dict)
+    fvMeshFunctionObject(name, runTime, dict),
+    nSubCycles_(1),
+    maxDeltaT_(GREAT)
 {
     // FatalIOError, not FatalError: functionObjectList turns a FatalError
     // of a construction into a warning and runs the solver without us
@@ -86,14 +102,60 @@ Foam::functionObjects::fiberCloudFunctionObject::fiberCloudFunctionObject
             << exit(FatalIOError);
     }
 
+    // Fiber steps per solver step: nSubCycles, or more where the solver's
+    // step exceeds maxFiberDeltaT
+    nSubCycles_ = dict.getCheckOrDefault<label>
+    (
+        "nSubCycles", 1, labelMinMax::ge(1)
+    );
+    maxDeltaT_ = dict.getCheckOrDefault<scalar>
+    (
+        "maxFiberDeltaT", GREAT, scalarMinMax(VSMALL, GREAT)
+    );
+    const bool restoreTime = dict.getOrDefault<bool>("restoreTime", true);
+
     cloud_.reset(new fiberCloud(mesh_, cloudName, true, true));
+
+    // A restart: the solver's time is the time name read back
+    // (timePrecision digits) and, with adjustTimeStep, deltaT is
+    // uniform/time's (writePrecision digits); the cloud's state holds
+    // both as the uninterrupted run had them. Put them back into the
+    // solver's Time before its first step, so that the solver (time-
+    // dependent boundary conditions, adjustable deltaT towards the write
+    // times) and the fibers continue exactly as without the restart
+    if (restoreTime && cloud_->restored())
+    {
+        Time& rt = const_cast<Time&>(runTime);
+        const scalar dtName = cloud_->clock() - rt.value();
+        rt.setTime(cloud_->clock(), rt.timeIndex());
+        const bool adjust =
+            rt.controlDict().getOrDefault<bool>("adjustTimeStep", false);
+        if (adjust)
+        {
+            rt.setDeltaT(cloud_->lastDeltaT(), false);
+        }
+        Info<< "fiberCloud " << cloud_->name() << " (function object "
+            << name << "): the solver's time set to the cloud's clock "
+            << full(cloud_->clock()).c_str() << " (time name "
+            << rt.timeName() << ", " << dtName << " s from its value)";
+        if (adjust)
+        {
+            Info<< ", deltaT to " << full(cloud_->lastDeltaT()).c_str();
+        }
+        Info<< nl << endl;
+    }
     // Written by write(), after the step: the solver writes its time
     // before the function objects run
     cloud_->writeOpt() = IOobject::NO_WRITE;
     Info<< "fiberCloud " << cloud_->name() << " (function object " << name
         << "): " << cloud_->nFibers() << " fibers, "
-        << returnReduce(cloud_->size(), sumOp<label>()) << " segments"
-        << nl << endl;
+        << returnReduce(cloud_->size(), sumOp<label>()) << " segments, "
+        << "nSubCycles " << nSubCycles_;
+    if (maxDeltaT_ < GREAT)
+    {
+        Info<< ", maxFiberDeltaT " << maxDeltaT_;
+    }
+    Info<< nl << endl;
 }
 
 
@@ -101,7 +163,15 @@ Foam::functionObjects::fiberCloudFunctionObject::fiberCloudFunctionObject
 
 bool Foam::functionObjects::fiberCloudFunctionObject::execute()
 {
-    cloud_->evolve();
+    // deltaT/N <= maxFiberDeltaT (a relative margin against roundoff
+    // adding a sub-step when deltaT is a multiple of maxFiberDeltaT)
+    label n = nSubCycles_;
+    const scalar dt = time_.deltaTValue();
+    if (maxDeltaT_ < GREAT && dt > maxDeltaT_*n*(1 + 1e-12))
+    {
+        n = label(std::ceil(dt/maxDeltaT_*(1 - 1e-12)));
+    }
+    cloud_->evolve(n);
     return true;
 }
 

@@ -21,6 +21,23 @@ Description
     that time, so the cloud is kept out of the solver's write and written
     here, after its step: the files at time t hold the fibers at t.
 
+    The fiber step is the solver's step, or sub-cycled: nSubCycles equal
+    fiber steps per solver step (at least; more where deltaT/nSubCycles
+    exceeds maxFiberDeltaT), each sampling the live flow at its own start
+    time, linear in time between the solver's old and new fields (see
+    flowProviderModels::live).
+
+    Restart: the cloud's state (uniform/lagrangian/<cloud>/fiberCloudState)
+    holds its clock and the last deltaT with 17 digits. With restoreTime
+    (default) the function object puts them back into the solver's Time
+    at construction, before the first step: the time value is the time
+    name read back otherwise (timePrecision digits) and, with
+    adjustTimeStep, deltaT uniform/time's (writePrecision digits), so that
+    time-dependent boundary conditions and the adjusted steps of the
+    restarted solver differ from the uninterrupted run. Not restored:
+    deltaT0 of the first step (backward ddt; write with writePrecision
+    17 for it).
+
     A steady solver (simpleFoam: ddtSchemes default steadyState) has no
     time to advance fibers in: construction stops with a FatalIOError that
     names fiberFoam with flowProvider frozen on the converged result.
@@ -37,6 +54,9 @@ Usage
             type        fiberCloud;
             libs        ("libfiberCloud.so");
             cloud       fiberCloud;     // optional
+            nSubCycles  1;              // optional: fiber steps per step
+            maxFiberDeltaT 1e-3;        // optional: more sub-steps if needed
+            restoreTime true;           // optional
         }
     }
     \endverbatim
@@ -49,6 +69,9 @@ Usage
         Property | Description                           | Required | Default
         type     | fiberCloud                            | yes      |
         cloud    | the cloud's name                      | no       | fiberCloud
+        nSubCycles | fiber steps per solver step (>= 1)  | no       | 1
+        maxFiberDeltaT | largest fiber step [s] (> 0)    | no       | none
+        restoreTime | set the solver's time to the cloud's clock at a restart | no | true
     \endtable
 
 SourceFiles
@@ -81,6 +104,12 @@ class fiberCloudFunctionObject
 
         //- The cloud
         autoPtr<fiberCloud> cloud_;
+
+        //- Fiber steps per solver step (at least)
+        label nSubCycles_;
+
+        //- Largest fiber step [s] (GREAT: none)
+        scalar maxDeltaT_;
 
 
 public:

@@ -23,68 +23,129 @@ namespace flowProviderModels
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+Foam::tmp<Foam::volScalarField>
+Foam::flowProviderModels::live::currentEta(const IOobject& io) const
+{
+    const word tp("transportProperties");
+    if (mesh_.foundObject<incompressibleTwoPhaseMixture>(tp))
+    {
+        return tmp<volScalarField>::New
+        (
+            io,
+            mesh_.lookupObject<incompressibleTwoPhaseMixture>(tp).mu()
+        );
+    }
+    if (mesh_.foundObject<singlePhaseTransportModel>(tp))
+    {
+        return tmp<volScalarField>::New
+        (
+            io,
+            rho_*mesh_.lookupObject<singlePhaseTransportModel>(tp).nu()
+        );
+    }
+    FatalErrorInFunction
+        << "flowProvider live: the solver has no incompressible"
+        << " transport model (singlePhaseTransportModel or"
+        << " incompressibleTwoPhaseMixture) named " << tp
+        << exit(FatalError);
+    return tmp<volScalarField>(nullptr);
+}
+
+
+void Foam::flowProviderModels::live::makeLevel
+(
+    level& lev,
+    const volVectorField& U,
+    const volScalarField& eta,
+    const label ti
+) const
+{
+    // Not registered: the solver's registry keeps only its own fields
+    auto io = [&](const word& n)
+    {
+        return IOobject
+        (
+            n, mesh_.time().timeName(), mesh_,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        );
+    };
+    // Own copies (internal and boundary values, patch types kept; not the
+    // old-time fields)
+    lev.U.reset
+    (
+        new volVectorField
+        (
+            io("fiberU"), mesh_, U.dimensions(), U.primitiveField(),
+            U.boundaryField()
+        )
+    );
+    lev.Omega.reset(new volVectorField(io("fiberOmega"), 0.5*fvc::curl(lev.U())));
+    lev.eta.reset
+    (
+        new volScalarField
+        (
+            io("fiberEta"), mesh_, eta.dimensions(), eta.primitiveField(),
+            eta.boundaryField()
+        )
+    );
+    if (!lev.interp.valid())
+    {
+        lev.interp = interpolationModel::New(coeffs_);
+    }
+    lev.interp->update(lev.U(), lev.Omega(), lev.eta());
+    lev.timeIndex = ti;
+}
+
+
 void Foam::flowProviderModels::live::update() const
 {
-    if (timeIndex_ == mesh_.time().timeIndex() && eta_.valid())
+    const label ti = mesh_.time().timeIndex();
+    if (new_.timeIndex == ti)
     {
         return;
     }
-    timeIndex_ = mesh_.time().timeIndex();
 
     const volVectorField& U = mesh_.lookupObject<volVectorField>(UName_);
-    // Not registered: the solver's registry keeps only its own fields
     const IOobject io
     (
-        "fiberEta",
-        mesh_.time().timeName(),
-        mesh_,
-        IOobject::NO_READ,
-        IOobject::NO_WRITE,
-        false
+        "fiberEta", mesh_.time().timeName(), mesh_,
+        IOobject::NO_READ, IOobject::NO_WRITE, false
     );
-    const word tp("transportProperties");
-    const bool isTwoPhase =
-        mesh_.foundObject<incompressibleTwoPhaseMixture>(tp);
-    if (isTwoPhase)
+    const tmp<volScalarField> eta(currentEta(io));
+
+    if (new_.timeIndex == ti - 1 && new_.U.valid())
     {
-        eta_.reset
-        (
-            new volScalarField
-            (
-                io,
-                mesh_.lookupObject<incompressibleTwoPhaseMixture>(tp).mu()
-            )
-        );
-    }
-    else if (mesh_.foundObject<singlePhaseTransportModel>(tp))
-    {
-        eta_.reset
-        (
-            new volScalarField
-            (
-                io,
-                rho_*mesh_.lookupObject<singlePhaseTransportModel>(tp).nu()
-            )
-        );
+        // The end of the last step is the start of this one
+        old_.U.swap(new_.U);
+        old_.Omega.swap(new_.Omega);
+        old_.eta.swap(new_.eta);
+        old_.interp.swap(new_.interp);
+        std::swap(old_.timeIndex, new_.timeIndex);
     }
     else
     {
-        FatalErrorInFunction
-            << "flowProvider live: the solver has no incompressible"
-            << " transport model (singlePhaseTransportModel or"
-            << " incompressibleTwoPhaseMixture) named " << tp
-            << exit(FatalError);
+        // First step (or one after a step without samples): U.oldTime()
+        // and the viscosity kept from the previous time index
+        const bool prev = etaPrev_.valid() && etaIndex_ == ti - 1;
+        if (!prev && !reported_)
+        {
+            Info<< "flowProvider live: no viscosity of time index " << ti - 1
+                << " kept: the old level uses the current one" << endl;
+        }
+        makeLevel(old_, U.oldTime(), prev ? etaPrev_() : eta(), ti - 1);
     }
-    IOobject ioOmega(io);
-    ioOmega.rename("fiberOmega");
-    Omega_.reset(new volVectorField(ioOmega, 0.5*fvc::curl(U)));
-    interp_->update(U, Omega_(), eta_());
+    makeLevel(new_, U, eta(), ti);
+    etaPrev_.clear();
+
     if (!reported_)
     {
         reported_ = true;
-        Info<< "flowProvider live: eta " << gMin(eta_->primitiveField())
-            << " .. " << gMax(eta_->primitiveField()) << " Pa s"
-            << (isTwoPhase ? " (two-phase mixture mu)" : "") << endl;
+        Info<< "flowProvider live: eta " << gMin(new_.eta->primitiveField())
+            << " .. " << gMax(new_.eta->primitiveField()) << " Pa s"
+            << (mesh_.foundObject<incompressibleTwoPhaseMixture>
+                ("transportProperties") ? " (two-phase mixture mu)" : "")
+            << "; the flow is linear in time between U.oldTime() and U"
+            << endl;
     }
 }
 
@@ -100,7 +161,7 @@ Foam::flowProviderModels::live::live
 :
     sampledFlowProvider(dict, typeName, mesh, rho),
     UName_(coeffs_.getOrDefault<word>("U", "U")),
-    timeIndex_(-1),
+    etaIndex_(-1),
     reported_(false)
 {
     if (!mesh.foundObject<volVectorField>(UName_))
@@ -112,8 +173,24 @@ Foam::flowProviderModels::live::live
             << " transient solver; with fiberFoam use frozen or timeSeries"
             << exit(FatalIOError);
     }
-    interp_ = interpolationModel::New(coeffs_);
+    // Validate the interpolation name now (the levels make their own)
+    interpolationModel::New(coeffs_);
     sampler_.reset(new flowSampler(mesh, mesh));
+
+    // The viscosity of the start time: the transport model keeps no old
+    // time, and the first step's old level needs it
+    etaPrev_.reset
+    (
+        currentEta
+        (
+            IOobject
+            (
+                "fiberEta0", mesh.time().timeName(), mesh,
+                IOobject::NO_READ, IOobject::NO_WRITE, false
+            )
+        ).ptr()
+    );
+    etaIndex_ = mesh.time().timeIndex();
     Info<< "        the solver's " << UName_ << " on its mesh ("
         << mesh.nCells() << " cells)" << endl;
 }
@@ -124,7 +201,6 @@ Foam::flowProviderModels::live::live
 Foam::flowProviderModels::live::~live()
 {
     sampler_.clear();
-    interp_.clear();
 }
 
 
@@ -139,7 +215,26 @@ void Foam::flowProviderModels::live::sample
 ) const
 {
     update();
-    sampler_->sample(interp_(), nullptr, 0, x, n, out);
+
+    // Fiber time t between the step's start (old level) and end (new)
+    const Time& rt = mesh_.time();
+    const scalar dt = rt.deltaTValue();
+    scalar w = dt > 0 ? (t - (rt.value() - dt))/dt : 1;
+    // The explicit integrators sample the step start, w = 0 up to the
+    // roundoff of t - dt (and of a restarted time name): the old level
+    // alone, one interpolation per point as before
+    if (w < 1e-6)
+    {
+        sampler_->sample(old_.interp(), nullptr, 0, x, n, out);
+    }
+    else if (w > 1 - 1e-6)
+    {
+        sampler_->sample(new_.interp(), nullptr, 0, x, n, out);
+    }
+    else
+    {
+        sampler_->sample(old_.interp(), &new_.interp(), w, x, n, out);
+    }
 }
 
 

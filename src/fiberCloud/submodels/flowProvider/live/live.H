@@ -15,10 +15,21 @@ Description
       eta = mu = alpha rho1 nu1 + (1 - alpha) rho2 nu2 (the material rho
       is not used);
     - a singlePhaseTransportModel (pimpleFoam, pisoFoam): eta = rho nu.
-    The fields of the end of the solver step are used for the whole fiber
-    step (a one-step lag in a flow that changes in time: the explicit
-    integrators evaluate the flow at the step's start). Outside a solver (fiberFoam) there is no U to find: the model
-    stops and names frozen and timeSeries.
+
+    Two time levels: the solver step from t_old = t - deltaT to t left
+    the fields of t (new level) and U.oldTime() (old level); at fiber
+    time s the flow is linear in time between them,
+        f(s) = (1 - w) f(t_old) + w f(t),   w = (s - t_old)/deltaT,
+    for u, Omega and eta. The explicit integrators sample the start of
+    their step, s = t_old (w = 0: the old level alone, no lag); the
+    sub-steps of a sub-cycled step sample their own start times. The new
+    level of one step is the old level of the next (own copies of U,
+    Omega, eta: one interpolation set-up per step); at the first step
+    (and after a step without samples) the old level is made from
+    U.oldTime() and, as the transport model stores no old viscosity,
+    the eta kept from the previous time index (made at construction),
+    else eta of the current time. Outside a solver (fiberFoam) there is
+    no U to find: the model stops and names frozen and timeSeries.
 
 Usage
     \verbatim
@@ -70,16 +81,25 @@ class live
         //- Name of the solver's velocity field
         const word UName_;
 
-        //- The interpolation model (rebound at each new time step)
-        mutable autoPtr<interpolationModel> interp_;
+        //- One time level: own copies of the fields and their
+        //  interpolation
+        struct level
+        {
+            autoPtr<volVectorField> U;
+            autoPtr<volVectorField> Omega;
+            autoPtr<volScalarField> eta;
+            autoPtr<interpolationModel> interp;
+            label timeIndex = -1;
+        };
 
+        //- The start (old) and end (new) of the solver's last step
+        mutable level old_;
+        mutable level new_;
 
-        //- Omega and eta of the current step
-        mutable autoPtr<volVectorField> Omega_;
-        mutable autoPtr<volScalarField> eta_;
-
-        //- Time index the fields were made at
-        mutable label timeIndex_;
+        //- eta of the time index etaIndex_ (the previous step's, for the
+        //  old level of a first step)
+        mutable autoPtr<volScalarField> etaPrev_;
+        mutable label etaIndex_;
 
         //- The eta range was logged (at the first step)
         mutable bool reported_;
@@ -87,7 +107,19 @@ class live
 
     // Private Member Functions
 
-        //- Remake Omega, eta and the interpolation at a new time step
+        //- eta of the solver's current state (io names it)
+        tmp<volScalarField> currentEta(const IOobject& io) const;
+
+        //- Fill lev from U and eta at time index ti (Omega = curl(U)/2)
+        void makeLevel
+        (
+            level& lev,
+            const volVectorField& U,
+            const volScalarField& eta,
+            const label ti
+        ) const;
+
+        //- Remake the levels at a new time step
         void update() const;
 
 
