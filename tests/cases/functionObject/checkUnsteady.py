@@ -73,7 +73,7 @@ for h in hs:
         failures.append(f"deltaT {h}: error curve off its AB2 prediction by {dev:.2e} > {tol:.2e}")
 orders = [math.log2(emax[i]/emax[i + 1]) for i in range(len(hs) - 1)]
 tolP = 3*W*hs[0]/(2*math.log(2))
-print("observed orders " + ", ".join(f"{p:.3f}" for p in orders) + f" (2 +- {tolP:.3f})")
+print("observed orders " + ", ".join(f"{p:.4f}" for p in orders) + f" (2 +- {tolP:.3f})")
 for p in orders:
     if abs(p - 2) > tolP:
         failures.append(f"observed order {p:.3f}, expected 2 +- {tolP:.3f} (AB2 on the flow at the step's start)")
