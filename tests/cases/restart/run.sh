@@ -90,5 +90,20 @@ read -r n d < <(compareAt1 uFull uRestarted)
 [ "$n" -ge 15 ] || fail "only $n files compared (unsteady)"
 read -r n2 d2 < <(compareAt1 uFull uNoClock 2>/dev/null)
 [ "$d2" -gt 0 ] || fail "control: the restart at the time name's value (clock removed) gave the same files: the test cannot tell"
+# A clock that is not this time's (a state copied from 0.45) must stop the run
+cp -r "$runDir/uFull" "$runDir/uBadClock"
+(
+    cd "$runDir/uBadClock" || exit 1
+    rm -rf 1 log.fiberFoam
+    foamDictionary -entry startFrom -set latestTime system/controlDict >/dev/null || fail "foamDictionary"
+    foamDictionary -entry time -set 0.45 0.5/uniform/lagrangian/fiberCloud/fiberCloudState >/dev/null \
+        || fail "set the clock"
+    if fiberFoam > log.fiberFoam 2>&1
+    then
+        fail "fiberFoam restarted with a clock 0.05 s off the time"
+    fi
+    grep -q "more than the rounding of the time name" log.fiberFoam \
+        || { tail -20 log.fiberFoam; fail "bad clock: no message naming the clock and the time"; }
+) || fail "bad clock"
 echo "restart: $n files at time 1 identical byte for byte (unsteady flow, timeSeries);"\
      "without the clock $d2 of $n2 differ"
