@@ -216,7 +216,8 @@ void Foam::fiberCloud::checkClock
         FatalErrorInFunction
             << "Cloud " << name() << ": its clock " << digits17(time_).c_str()
             << " s (uniform/lagrangian/" << name() << "/fiberCloudState)"
-            << " and the case's time " << digits17(runTimeValue).c_str() << " s "
+            << " and the case's time " << digits17(runTimeValue).c_str()
+            << " s "
             << where << " differ by " << time_ - runTimeValue << " s, more"
             << " than the rounding of the time name (" << tol << " s)." << nl
             << "    The state belongs to another time (copied time"

@@ -68,9 +68,10 @@ Description
     at runTime.value(): after a restart runTime.value() is the time name
     read back (timePrecision digits), the clock is the exact sum of the
     deltaTs of the uninterrupted run; a clock that disagrees with the
-    time by more than the name's rounding stops the run. The neighbour list is rebuilt
-    on the first step and on the step after every write, so a restart from
-    a binary write reproduces the uninterrupted run bit for bit. Not in
+    time by more than the name's rounding stops the run. The neighbour
+    list is rebuilt on the first step and on the step after every write,
+    so a restart from a binary write reproduces the uninterrupted run bit
+    for bit, in steady and unsteady flows. Not in
     this build: parallel runs (fiberFoam -parallel stops with a message).
 
 Usage

@@ -71,7 +71,7 @@ Usage
         cloud    | the cloud's name                      | no       | fiberCloud
         nSubCycles | fiber steps per solver step (>= 1)  | no       | 1
         maxFiberDeltaT | largest fiber step [s] (> 0)    | no       | none
-        restoreTime | set the solver's time to the cloud's clock at a restart | no | true
+        restoreTime | solver's time from the cloud's clock at a restart | no | true
     \endtable
 
 SourceFiles

@@ -79,7 +79,10 @@ void Foam::flowProviderModels::live::makeLevel
             U.boundaryField()
         )
     );
-    lev.Omega.reset(new volVectorField(io("fiberOmega"), 0.5*fvc::curl(lev.U())));
+    lev.Omega.reset
+    (
+        new volVectorField(io("fiberOmega"), 0.5*fvc::curl(lev.U()))
+    );
     lev.eta.reset
     (
         new volScalarField
