@@ -23,9 +23,12 @@ using fiberCore::Vector3;
 // on a shared edge in two is one contact (the "same region" rule)
 constexpr double insideTol = 1e-10;
 
-// Two contacts with normals at less than 90 degrees (and wall points close)
-// are the same wall region
-constexpr double sameRegionCos = 1e-6;
+// Two contacts with normals at less than 30 degrees (and wall points close)
+// are the same wall region: the facets of a curved wall. Sharper corners
+// (concave, 30 degrees and more between the normals) push from both walls,
+// as two planes do: keeping only the nearer one there makes a segment
+// pressed into the corner alternate between them every step
+constexpr double sameRegionCos = 0.8660254037844386;
 
 bool footInside(const Vector3& q, const Vector3 P[3], const Vector3& n)
 {
@@ -426,12 +429,17 @@ int fiberCore::WallMesh::segmentContacts
             e.c.pc.point = foot;
             e.c.pc.n = T.n;
         }
-        else if (st.G.norm() <= std::abs(hP) + 1e-9*A.a)
+        else if
+        (
+            std::abs((A.end() - A.x0).dot(T.n)) <= 1e-12*A.l
+         && st.G.norm() <= std::abs(hP) + 1e-9*A.a
+        )
         {
-            // As near as the plane although the foot is outside: an axis
-            // parallel to the face and passing over it. A face contact at
-            // the boundary point under the axis (continuous with the foot
-            // contact as the foot leaves the face), not an edge one
+            // An axis parallel to the face (closestPointToPlane's test) and
+            // passing over its boundary, as near as the plane: a face
+            // contact at the boundary point under the axis (continuous
+            // with the foot contact as the foot leaves the face), not an
+            // edge one, which both triangles of the edge would report
             e.c.kind = Kind::plane;
             e.c.rank = 1;
             e.c.id = t;

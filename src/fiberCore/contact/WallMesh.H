@@ -28,9 +28,9 @@ Description
     2. Otherwise the segment-triangle closest points
        (closestPointsSegmentTriangle): a point q on an edge or at a vertex
        of T, normal (x - q)/|x - q| (the feature's mean face normal when
-       the axis is on or behind it). If q is as near as the plane (to
-       1e-9 a: an axis parallel to T passing over its boundary) it is a
-       face contact of T at q instead.
+       the axis is on or behind it). For an axis parallel to T (ends at
+       equal height to 1e-12 l) passing over T's boundary (q as near as
+       the plane, to 1e-9 a) it is a face contact of T at q instead.
     Rules that keep one contact per touching wall region:
     - Local minimum: an edge (vertex) point counts only if EVERY triangle
       sharing that edge (vertex) has it as its own closest point. If one of
@@ -42,14 +42,15 @@ Description
       edge contact.
     - Same region: sorted by distance, a contact is dropped (or, at the
       same distance to 1e-9 a and of a better rank, replaces it) if a
-      nearer kept one has a normal at less than 90 degrees
-      (n.n' > 1e-6) and either a wall point within 2 (1 + hCut) a, or the
+      nearer kept one has a normal at less than 30 degrees
+      (n.n' > cos 30) and either a wall point within 2 (1 + hCut) a, or the
       same plane (coplanar faces), or the same straight line (collinear
-      edge pieces). This joins the facets of a curved wall into one
-      contact, so that no force jumps when a capsule crosses a shallow
-      facet edge, keeps one contact for a segment lying on a flat wall or
-      along a straight edge however finely they are split, while the two
-      walls of a concave corner of 90 degrees or sharper each push.
+      edge pieces). This joins the facets of a curved wall (facet angles
+      below 30 degrees) into one contact, so that no force jumps when a
+      capsule crosses a shallow facet edge, keeps one contact for a
+      segment lying on a flat wall or along a straight edge however
+      finely they are split, while the two walls of a concave corner
+      (30 degrees or more between the normals) each push, as planes do.
 
 Usage
     WallMesh walls(points, triangles, cellSize);

@@ -215,7 +215,8 @@ TEST(segmentTriangle, sharedEdgeIsBitIdentical)
     const SegmentTriangleClosest c1 = closestPointsSegmentTriangle(A, P0, P1, P2);
     const SegmentTriangleClosest c2 = closestPointsSegmentTriangle(A, P2, P1, Q);
     ASSERT_EQ(c1.feature, TriangleFeature::edge);
-    ASSERT_EQ(c2.feature, TriangleFeature::edge);
+    ASSERT_EQ(c2.feature, TriangleFeature::edge)
+        << "q " << c2.q.transpose() << ", sA " << c2.sA << ", index " << c2.index;
     EXPECT_EQ(c1.q, c2.q);
     EXPECT_EQ(c1.sA, c2.sA);
 }

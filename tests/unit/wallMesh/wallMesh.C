@@ -301,7 +301,7 @@ TEST(wallMesh, curvedWallNearestContact)
     // 15 degrees, 6 rings): a capsule near the wall always has a contact
     // (no gap), the nearest one has the brute-force nearest distance (all
     // triangles), and no two kept contacts are one region (normals at less
-    // than 90 degrees and wall points within 2 (1 + hCut) a: no facet edge
+    // than 30 degrees and wall points within 2 (1 + hCut) a: no facet edge
     // doubles the force). Segments along the axis (parallel to every
     // facet) have exactly one contact; a segment along the circumference
     // can rest on two facets with its two ends (4 a apart), two contacts
@@ -377,7 +377,7 @@ TEST(wallMesh, curvedWallNearestContact)
                 {
                     EXPECT_FALSE
                     (
-                        out[i].pc.n.dot(out[j].pc.n) > 1e-6
+                        out[i].pc.n.dot(out[j].pc.n) > std::cos(M_PI/6)
                      && (out[i].pc.point - out[j].pc.point).norm() < 2*range
                     ) << "trial " << trial << describe(out, a);
                 }
