@@ -20,6 +20,7 @@ fiberfoam_case_test(breakage breakage/run.sh case)
 fiberfoam_case_test(contactOverlap contactOverlap/run.sh case)
 fiberfoam_case_test(twoD twoD/run.sh case)
 fiberfoam_case_test(wallStop wallStop/run.sh case)
+fiberfoam_case_test(wallPatches wallPatches/run.sh case)
 fiberfoam_case_test(outlet outlet/run.sh case)
 fiberfoam_case_test(parallelMessage parallelMessage/run.sh case)
 

@@ -412,11 +412,10 @@ void Foam::fiberCloud::contactLoads()
     );
     if (wall_->active())
     {
-        static const std::vector<fiberCore::Segment> noEdges;
-        nWallContacts_ = fiberCore::addWallLoads
+        nWallContacts_ = wall_->contactLoads
         (
             cw.segments, fr ? all.v : atRest, fr ? all.w : atRest,
-            wall_->planes(), noEdges, cw.par, cw.loads
+            cw.par, cw.loads
         );
     }
 }

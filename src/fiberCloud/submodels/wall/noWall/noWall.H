@@ -38,10 +38,6 @@ class noWall
 :
     public wallModel
 {
-    //- No planes
-    const std::vector<fiberCore::WallPlane> planes_;
-
-
 public:
 
     //- Runtime type information
@@ -56,9 +52,16 @@ public:
         return false;
     }
 
-    const std::vector<fiberCore::WallPlane>& planes() const override
+    label contactLoads
+    (
+        const std::vector<fiberCore::Segment>&,
+        const std::vector<fiberCore::Vector3>&,
+        const std::vector<fiberCore::Vector3>&,
+        const fiberCore::ContactParameters&,
+        fiberCore::SegmentLoads&
+    ) override
     {
-        return planes_;
+        return 0;
     }
 };
 

@@ -17,7 +17,7 @@ Usage
     \verbatim
     wall
     {
-        model       wallPlanes;         // none | wallPlanes
+        model       wallPatches;        // none | wallPlanes | wallPatches
     }
     \endverbatim
     A missing "wall" dictionary means "none".
@@ -92,8 +92,17 @@ public:
             return true;
         }
 
-        //- The wall planes (normals into the fluid)
-        virtual const std::vector<fiberCore::WallPlane>& planes() const = 0;
+        //- Add the wall contact forces of all segments to loads (v, w:
+        //  start-hinge and angular velocities, empty: no friction);
+        //  returns the number of contacts
+        virtual label contactLoads
+        (
+            const std::vector<fiberCore::Segment>& segments,
+            const std::vector<fiberCore::Vector3>& v,
+            const std::vector<fiberCore::Vector3>& w,
+            const fiberCore::ContactParameters& par,
+            fiberCore::SegmentLoads& loads
+        ) = 0;
 };
 
 

@@ -78,9 +78,26 @@ public:
     //- Construct from the "wall" dictionary
     wallPlanes(const dictionary& dict, const polyMesh& mesh);
 
-    const std::vector<fiberCore::WallPlane>& planes() const override
+    //- The planes (normals into the fluid)
+    const std::vector<fiberCore::WallPlane>& planes() const
     {
         return planes_;
+    }
+
+    label contactLoads
+    (
+        const std::vector<fiberCore::Segment>& segments,
+        const std::vector<fiberCore::Vector3>& v,
+        const std::vector<fiberCore::Vector3>& w,
+        const fiberCore::ContactParameters& par,
+        fiberCore::SegmentLoads& loads
+    ) override
+    {
+        static const std::vector<fiberCore::Segment> noEdges;
+        return fiberCore::addWallLoads
+        (
+            segments, v, w, planes_, noEdges, par, loads
+        );
     }
 };
 

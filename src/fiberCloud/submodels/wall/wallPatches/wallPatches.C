@@ -1,0 +1,162 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "wallPatches.H"
+#include "addToRunTimeSelectionTable.H"
+#include "MinMax.H"
+#include "wallPolyPatch.H"
+#include "wordRes.H"
+#include "Map.H"
+
+#include <algorithm>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace wallModels
+{
+    defineTypeNameAndDebug(wallPatches, 0);
+    addToRunTimeSelectionTable(wallModel, wallPatches, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::wallModels::wallPatches::wallPatches
+(
+    const dictionary& dict,
+    const polyMesh& mesh
+)
+:
+    wallModel(dict, typeName),
+    cellSize_
+    (
+        coeffs_.getCheckOrDefault<scalar>("cellSize", 0, scalarMinMax::ge(0))
+    )
+{
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+    labelList ids;
+    if (coeffs_.found("patches"))
+    {
+        ids = pbm.patchSet(coeffs_.get<wordRes>("patches")).sortedToc();
+        if (ids.empty())
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "patches " << coeffs_.get<wordRes>("patches")
+                << " match no patch of the mesh (patches: "
+                << pbm.names() << ")" << exit(FatalIOError);
+        }
+    }
+    else
+    {
+        forAll(pbm, patchi)
+        {
+            if (isA<wallPolyPatch>(pbm[patchi]))
+            {
+                ids.append(patchi);
+            }
+        }
+    }
+
+    // Mesh point label -> triangle point: patches that meet share their
+    // edge points, so an edge between two patches has both triangles
+    const pointField& pts = mesh.points();
+    Map<label> pointId;
+    auto id = [&](const label pointi)
+    {
+        auto iter = pointId.cfind(pointi);
+        if (iter.found())
+        {
+            return int(*iter);
+        }
+        const int k = int(points_.size());
+        pointId.insert(pointi, k);
+        const point& p = pts[pointi];
+        points_.push_back(fiberCore::Vector3(p.x(), p.y(), p.z()));
+        return k;
+    };
+
+    label nFaces = 0;
+    for (const label patchi : ids)
+    {
+        const polyPatch& pp = pbm[patchi];
+        nFaces += pp.size();
+        forAll(pp, facei)
+        {
+            // OpenFOAM's boundary faces point out of the domain: reversed
+            // triangles point into the fluid
+            const face& f = pp[facei];
+            if (f.size() <= 4)
+            {
+                for (label k = 1; k + 1 < f.size(); ++k)
+                {
+                    triangles_.push_back({id(f[0]), id(f[k + 1]), id(f[k])});
+                }
+            }
+            else
+            {
+                const point c = f.centre(pts);
+                const int ic = int(points_.size());
+                points_.push_back(fiberCore::Vector3(c.x(), c.y(), c.z()));
+                forAll(f, k)
+                {
+                    triangles_.push_back({ic, id(f.nextLabel(k)), id(f[k])});
+                }
+            }
+        }
+        Info<< "    wallPatches: patch " << pp.name() << ", " << pp.size()
+            << " faces" << endl;
+    }
+    Info<< "    wallPatches: " << nFaces << " faces, " << triangles_.size()
+        << " triangles" << endl;
+    if (triangles_.empty())
+    {
+        WarningInFunction
+            << "no wall faces selected: no wall contact" << endl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::wallModels::wallPatches::contactLoads
+(
+    const std::vector<fiberCore::Segment>& segments,
+    const std::vector<fiberCore::Vector3>& v,
+    const std::vector<fiberCore::Vector3>& w,
+    const fiberCore::ContactParameters& par,
+    fiberCore::SegmentLoads& loads
+)
+{
+    if (segments.empty())
+    {
+        return 0;
+    }
+    if (!walls_)
+    {
+        // Grid cells as large as a segment's axis box grown by the cut-off:
+        // each segment visits at most 8 cells
+        scalar h = cellSize_;
+        if (h <= 0)
+        {
+            for (const fiberCore::Segment& s : segments)
+            {
+                h = max(h, s.l + 2*par.ev.cutoffDistance(s.a, 0, s.a));
+            }
+        }
+        walls_.reset(new fiberCore::WallMesh(points_, triangles_, h));
+        const std::array<int, 3>& n = walls_->nCells();
+        Info<< "    wallPatches: " << walls_->nTriangles() << " triangles, "
+            << walls_->nEdges() << " edges (" << walls_->nOpenEdges()
+            << " open), grid " << n[0] << " x " << n[1] << " x " << n[2]
+            << " cells of " << h << " m" << endl;
+    }
+    return walls_->addLoads(segments, v, w, par, loads);
+}
+
+
+// ************************************************************************* //
