@@ -10,7 +10,7 @@
 #include "wordRes.H"
 #include "Map.H"
 
-#include <algorithm>
+#include <exception>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -148,7 +148,15 @@ Foam::label Foam::wallModels::wallPatches::contactLoads
                 h = max(h, s.l + 2*par.ev.cutoffDistance(s.a, 0, s.a));
             }
         }
-        walls_.reset(new fiberCore::WallMesh(points_, triangles_, h));
+        try
+        {
+            walls_.reset(new fiberCore::WallMesh(points_, triangles_, h));
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction
+                << "wallPatches: " << e.what() << exit(FatalError);
+        }
         const std::array<int, 3>& n = walls_->nCells();
         Info<< "    wallPatches: " << walls_->nTriangles() << " triangles, "
             << walls_->nEdges() << " edges (" << walls_->nOpenEdges()
