@@ -39,6 +39,20 @@ struct Foam::fiberCloud::coreWork
     fiberCore::SegmentLoads loads;
     std::vector<fiberCore::Segment> segments;
     std::vector<fiberCore::SegmentId> ids;
+
+    //- gather: the particles sorted by (fiberId, segmentIndex)
+    struct segmentRef
+    {
+        label fiberId;
+        label index;
+        fiberSegment* s;
+    };
+    std::vector<segmentRef> byFiber;
+    std::vector<fiberCore::Vector3> dirs;
+    std::vector<double> lengths;
+
+    //- step: the cells of one fiber's segments
+    labelList cells;
 };
 
 
@@ -53,6 +67,37 @@ namespace
     {
         return Foam::vector(v.x(), v.y(), v.z());
     }
+
+    //- A flow that adds the time stamp counter ticks of its samples to a
+    //  counter (profile)
+    class timedFlow
+    :
+        public fiberCore::FlowField
+    {
+        const fiberCore::FlowField& flow_;
+        double& seconds_;
+
+    public:
+
+        timedFlow(const fiberCore::FlowField& flow, double& seconds)
+        :
+            flow_(flow),
+            seconds_(seconds)
+        {}
+
+        void sample
+        (
+            const fiberCore::Vector3* x,
+            int n,
+            double t,
+            fiberCore::FlowSample* out
+        ) const override
+        {
+            const double t0 = Foam::fiberProfile::ticks();
+            flow_.sample(x, n, t, out);
+            seconds_ += Foam::fiberProfile::ticks() - t0;
+        }
+    };
 }
 
 
@@ -108,8 +153,10 @@ void Foam::fiberCloud::readProperties()
     (
         "orientationInterval", 0, labelMinMax::ge(0)
     );
+    profile_.enable(dict.getOrDefault<bool>("profile", false));
     Info<< "    logInterval " << logInterval_ << ", orientationInterval "
-        << orientationInterval_ << nl << endl;
+        << orientationInterval_ << (profile_.on() ? ", profile on" : "")
+        << nl << endl;
 
     stepper_.reset
     (
@@ -223,30 +270,64 @@ void Foam::fiberCloud::startModels()
 
 void Foam::fiberCloud::gather()
 {
-    // Group by fiberId (std::map: fibers in id order, deterministic)
-    std::map<label, std::vector<fiberSegment*>> byId;
+    // Sort by (fiberId, segmentIndex): fibers in id order, deterministic.
+    // The particles usually are in that order already (checked in O(n));
+    // the work arrays and the FiberSet keep their storage between steps
+    using segmentRef = coreWork::segmentRef;
+    std::vector<segmentRef>& byFiber = work_->byFiber;
+    byFiber.clear();
+    byFiber.reserve(size());
     for (fiberSegment& s : *this)
     {
-        byId[s.fiberId()].push_back(&s);
+        byFiber.push_back({s.fiberId(), s.segmentIndex(), &s});
+    }
+    const auto before = [](const segmentRef& a, const segmentRef& b)
+    {
+        return a.fiberId < b.fiberId
+            || (a.fiberId == b.fiberId && a.index < b.index);
+    };
+    if (!std::is_sorted(byFiber.begin(), byFiber.end(), before))
+    {
+        std::sort(byFiber.begin(), byFiber.end(), before);
     }
 
-    auto fs = std::make_unique<fiberCore::FiberSet>();
+    if (!fibers_)
+    {
+        fibers_ = std::make_unique<fiberCore::FiberSet>();
+    }
+    fiberCore::FiberSet* fs = fibers_.get();
+    fs->x.clear();
+    fs->p.clear();
+    fs->l.clear();
+    fs->v.clear();
+    fs->w.clear();
+    fs->vHist.clear();
+    fs->wHist.clear();
+    fs->hasHistory.clear();
+    fs->material.clear();
+    fs->id.clear();
+    fs->segOffset.assign(1, 0);
+    fs->nextId = 0;
     segs_.clear();
     family_.clear();
     familyIndex_.clear();
-    std::vector<fiberCore::Vector3> dirs;
-    std::vector<double> lengths;
-    for (auto& entry : byId)
+    std::vector<fiberCore::Vector3>& dirs = work_->dirs;
+    std::vector<double>& lengths = work_->lengths;
+    std::vector<fiberSegment*> chain;
+    for (size_t b = 0; b < byFiber.size();)
     {
-        std::vector<fiberSegment*>& chain = entry.second;
-        std::sort
-        (
-            chain.begin(), chain.end(),
-            [](const fiberSegment* a, const fiberSegment* b)
-            {
-                return a->segmentIndex() < b->segmentIndex();
-            }
-        );
+        const label fiberId = byFiber[b].fiberId;
+        size_t e = b + 1;
+        while (e < byFiber.size() && byFiber[e].fiberId == fiberId)
+        {
+            ++e;
+        }
+        chain.clear();
+        for (size_t j = b; j < e; ++j)
+        {
+            chain.push_back(byFiber[j].s);
+        }
+        b = e;
 
         const scalar d = chain[0]->diameter();
         dirs.clear();
@@ -257,7 +338,7 @@ void Foam::fiberCloud::gather()
             if (s.segmentIndex() != i)
             {
                 FatalErrorInFunction
-                    << "Fiber " << entry.first << " of cloud " << name()
+                    << "Fiber " << fiberId << " of cloud " << name()
                     << ": segment indices must be 0.." << label(chain.size()) - 1
                     << ", found " << s.segmentIndex() << " at position " << i
                     << " (a missing or repeated segment)" << exit(FatalError);
@@ -265,7 +346,7 @@ void Foam::fiberCloud::gather()
             if (s.diameter() != d)
             {
                 FatalErrorInFunction
-                    << "Fiber " << entry.first << " of cloud " << name()
+                    << "Fiber " << fiberId << " of cloud " << name()
                     << ": segment " << i << " has diameter " << s.diameter()
                     << ", segment 0 has " << d
                     << " (one diameter per fiber)" << exit(FatalError);
@@ -295,7 +376,7 @@ void Foam::fiberCloud::gather()
         m.d = d;
         m.E = E_;
         m.sigmaU = sigmaU_;
-        const int f = fs->addFiber(x0, dirs, lengths, m, entry.first);
+        const int f = fs->addFiber(x0, dirs, lengths, m, fiberId);
 
         // Rates and AB2 history from the particles (written at write times:
         // a restart continues exactly)
@@ -314,7 +395,6 @@ void Foam::fiberCloud::gather()
         fs->hasHistory[f] = chain[0]->hasHistory() ? 1 : 0;
     }
     fs->nextId = std::max(fs->nextId, long(nextFiberId_));
-    fibers_ = std::move(fs);
 }
 
 
@@ -428,6 +508,17 @@ void Foam::fiberCloud::step(const scalar t0, const scalar dt)
     const fiberCore::SegmentLoads* loads =
         contact_->active() && work_->verlet ? &work_->loads : nullptr;
 
+    // Profile: the flow provider's part of the step in time stamp counter
+    // ticks (a CPU-time clock read costs microseconds in a VM, too much
+    // per fiber), its CPU time the step's in the ratio of the ticks
+    double tSample = 0;
+    const timedFlow timed(*flowProvider_, tSample);
+    const fiberCore::FlowField& flow =
+        profile_.on() ? static_cast<const fiberCore::FlowField&>(timed)
+      : *flowProvider_;
+    const double tStep = profile_.start();
+    const double ticksStep = profile_.on() ? fiberProfile::ticks() : 0;
+
     for (int f = 0; f < all.nFibers(); ++f)
     {
         const int N = all.nSegments(f);
@@ -436,14 +527,24 @@ void Foam::fiberCloud::step(const scalar t0, const scalar dt)
 
         // The flow provider's point location starts at this fiber's cell;
         // per-segment interpolation (cellCentreGradient) uses all its cells
-        labelList cells(N);
-        forAll(cells, i)
+        const double tSet = profile_.on() ? fiberProfile::ticks() : 0;
+        labelList& cellsWork = work_->cells;
+        if (cellsWork.size() < N)
         {
-            cells[i] = segs_[k0 + i]->cell();
+            cellsWork.setSize(2*N);
+        }
+        const labelUList cells(cellsWork.begin(), N);
+        for (label i = 0; i < N; ++i)
+        {
+            cellsWork[i] = segs_[k0 + i]->cell();
         }
         flowProvider_->setFiber(cells, &all.x[h0], &all.p[k0], &all.l[k0]);
+        if (profile_.on())
+        {
+            tSample += fiberProfile::ticks() - tSet;
+        }
         const fiberCore::SolveStatus st =
-            stepper_->stepFiber(all, f, *flowProvider_, t0, dt, loads);
+            stepper_->stepFiber(all, f, flow, t0, dt, loads);
 
         bool finite = st.ok();
         for (int i = 0; finite && i <= N; ++i)
@@ -491,6 +592,14 @@ void Foam::fiberCloud::step(const scalar t0, const scalar dt)
             }
             FatalError << exit(FatalError);
         }
+    }
+    if (profile_.on())
+    {
+        const double ticks = fiberProfile::ticks() - ticksStep;
+        const double cpu = fiberProfile::cpuNow() - tStep;
+        const double sampled = ticks > 0 ? cpu*tSample/ticks : 0;
+        profile_.add(fiberProfile::sample, sampled);
+        profile_.add(fiberProfile::solve, cpu - sampled);
     }
 }
 
@@ -832,6 +941,7 @@ void Foam::fiberCloud::evolve()
     const scalar t0 = runTime.value() - dt;
     ++totalSteps_;
 
+    double tp = profile_.start();
     gather();
     if (nSteps_ == 0)
     {
@@ -841,21 +951,28 @@ void Foam::fiberCloud::evolve()
             writeOrientations(t0);
         }
     }
+    profile_.stop(fiberProfile::gather, tp);
     if (contact_->active() && work_->verlet)
     {
+        tp = profile_.start();
         contactLoads();
+        profile_.stop(fiberProfile::contacts, tp);
     }
     step(t0, dt);
+    tp = profile_.start();
     if (breakage_->active())
     {
         breakFibers();
     }
     const label nFibersNow = fibers_->nFibers();
     const label nSegmentsNow = fibers_->nSegments();
-    const scalar maxAngle = maxHingeAngle();
     const label removedBefore = nRemoved_;
+    profile_.stop(fiberProfile::breakage, tp);
+    tp = profile_.start();
     scatter(runTime.value());
+    profile_.stop(fiberProfile::scatter, tp);
     ++nSteps_;
+    tp = profile_.start();
 
     // The next step after a write rebuilds the neighbour list, as a
     // restart from this time does: both then sum the contact forces in
@@ -876,6 +993,8 @@ void Foam::fiberCloud::evolve()
             std::chrono::duration<double>(now - lastLog_).count()
            /logInterval_;
         lastLog_ = now;
+        // (fibers_ is as the step left it: scatter only reads it)
+        const scalar maxAngle = maxHingeAngle();
         const scalar left =
             wall*max(0, runTime.endTime().value() - runTime.value())/dt;
         Info<< "fiberCloud " << name() << ": time " << runTime.timeName()
@@ -906,6 +1025,27 @@ void Foam::fiberCloud::evolve()
                 << flowProvider_->nOutside();
         }
         Info<< endl;
+    }
+    if (profile_.on())
+    {
+        profile_.stop(fiberProfile::log, tp);
+        profile_.count(nSegmentsNow);
+        if (nSteps_ % logInterval_ == 0)
+        {
+            // Since the first step, CPU seconds per step (log: of the
+            // steps before this one's line)
+            const double n = profile_.steps();
+            Info<< "fiberCloud " << name() << ": profile over "
+                << profile_.steps() << " steps, CPU s per step:";
+            for (int p = 0; p < fiberProfile::nPhases; ++p)
+            {
+                Info<< ' ' << fiberProfile::name(p) << ' '
+                    << profile_.seconds(p)/n;
+            }
+            Info<< ", total " << profile_.total()/n << "; "
+                << profile_.segmentSteps()/max(profile_.total(), VSMALL)
+                << " segment-steps per CPU-s" << endl;
+        }
     }
 }
 

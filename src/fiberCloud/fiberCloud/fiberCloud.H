@@ -120,6 +120,7 @@ Usage
         breakage      | breakageModel (none criticalAngle)   | no       | none
         logInterval   | steps between progress lines         | no       | 100
         orientationInterval | steps between orientation records (0: off) | no | 0
+        profile       | per-phase CPU times with each progress line | no | false
     \endtable
     The diameter d is per segment (the particle field); the segments of
     one fiber must share it.
@@ -146,6 +147,7 @@ SourceFiles
 #include "IOdictionary.H"
 #include "OFstream.H"
 #include "fiberSegment.H"
+#include "fiberProfile.H"
 #include <chrono>
 #include <memory>
 #include <vector>
@@ -246,6 +248,9 @@ class fiberCloud
 
         //- Wall clock at the last progress line
         std::chrono::steady_clock::time_point lastLog_;
+
+        //- Per-phase CPU timers (switch profile, default off)
+        fiberProfile profile_;
 
         //- Orientation records (master only)
         autoPtr<OFstream> orientationFile_;
