@@ -199,6 +199,49 @@ void Foam::flowSampler::sample
         }
         else
         {
+            // Fast path: in the previous point's cell, else in the cell
+            // of the point's segment (its particle's cell, same mesh
+            // only): bit for bit the sample of the search below when the
+            // point is in that cell
+            label fast = -1;
+            if (hint >= 0 && a.sampleInCell(pt, hint, s))
+            {
+                fast = hint;
+            }
+            else if (sameMesh_ && nSeg_)
+            {
+                while
+                (
+                    k + 1 < nSeg_
+                 && distSqr(x[q], x_[k + 1], p_[k + 1], l_[k + 1])
+                  < distSqr(x[q], x_[k], p_[k], l_[k])
+                )
+                {
+                    ++k;
+                }
+                const label segCell = fiberCells_[k];
+                if
+                (
+                    segCell >= 0 && segCell != hint
+                 && a.sampleInCell(pt, segCell, s)
+                )
+                {
+                    fast = segCell;
+                }
+            }
+            if (fast >= 0)
+            {
+                if (b)
+                {
+                    if (!b->sampleInCell(pt, fast, sb))
+                    {
+                        b->sample(pt, fast, sb);
+                    }
+                    blend(s, sb, wb);
+                }
+                hint = fast;
+                continue;
+            }
             celli = locate(pt, hint, at);
             if (celli < 0)
             {

@@ -13,6 +13,9 @@ Description
     the samples is sampling the blended fields).
 
     Point location (interpolation models with perPoint(), cellPoint):
+    first the fast path of the model (sampleInCell) in the previous
+    point's cell, then in the cell of the point's segment (nearest
+    segment, searched forward; same mesh only); otherwise
     meshSearch::findCell by a face walk from the cell of the fiber's first
     segment for the first point, from the previous point's cell after that
     (the samples run along the chain); the octree search when the walk

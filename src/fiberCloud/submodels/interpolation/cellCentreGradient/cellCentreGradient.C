@@ -45,23 +45,19 @@ void Foam::interpolationModels::cellCentreGradient::update
 )
 {
     interpolationModel::update(U, Omega, eta);
-    // Not registered: two time levels of one provider may hold one each
-    gradU_.reset
-    (
-        new volTensorField
-        (
-            IOobject
-            (
-                "fiberGradU",
-                U.instance(),
-                U.db(),
-                IOobject::NO_READ,
-                IOobject::NO_WRITE,
-                false
-            ),
-            fvc::grad(U)
-        )
-    );
+    const tmp<volTensorField> tgradU(fvc::grad(U));
+    const volTensorField& gradU = tgradU();
+    const volVectorField& C = U.mesh().C();
+    cells_.resize(U.size());
+    forAll(U, celli)
+    {
+        cellData& c = cells_[celli];
+        c.C = C[celli];
+        c.U = U[celli];
+        c.G = gradU[celli];
+        c.Omega = Omega[celli];
+        c.eta = eta[celli];
+    }
 }
 
 
@@ -72,14 +68,15 @@ void Foam::interpolationModels::cellCentreGradient::sample
     fiberCore::FlowSample& s
 ) const
 {
-    const vector d(at - U_->mesh().C()[celli]);
-    const tensor& G = gradU_()[celli];
+    const cellData& c = cells_[celli];
+    const vector d(at - c.C);
+    const tensor& G = c.G;
     // G_ij = du_j/dx_i: u_i = u_c,i + d_j G_ji
-    const vector u((*U_)[celli] + (d & G));
-    const vector& w = (*Omega_)[celli];
+    const vector u(c.U + (d & G));
+    const vector& w = c.Omega;
     s.u = fiberCore::Vector3(u.x(), u.y(), u.z());
     s.Omega = fiberCore::Vector3(w.x(), w.y(), w.z());
-    s.eta = (*eta_)[celli];
+    s.eta = c.eta;
     for (direction i = 0; i < 3; ++i)
     {
         for (direction j = 0; j < 3; ++j)

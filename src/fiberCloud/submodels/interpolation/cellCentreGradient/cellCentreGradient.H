@@ -16,7 +16,9 @@ Description
     mesh is exact at the centres for a quadratic field, so the sampled
     local shear is the shear at the cell centre: its error is
     u'' (y_seg - y_c), O(h), and the velocity's O(h^2) at the segment
-    centre.
+    centre. The cell centre, U, grad(U), Omega and eta of every cell are
+    copied into one packed array at update (the flow is read there; a
+    frozen flow never again).
 
 Usage
     \verbatim
@@ -32,6 +34,7 @@ SourceFiles
 #define interpolationModels_cellCentreGradient_H
 
 #include "interpolationModel.H"
+#include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -48,8 +51,18 @@ class cellCentreGradient
 :
     public interpolationModel
 {
-    //- fvc::grad(U) (made at update)
-    autoPtr<volTensorField> gradU_;
+    //- What sample() reads of one cell, packed (made at update): one
+    //  cache-line run per sample instead of five fields
+    struct cellData
+    {
+        vector C;
+        vector U;
+        tensor G;       // fvc::grad(U): G_ij = du_j/dx_i
+        vector Omega;
+        scalar eta;
+    };
+
+    std::vector<cellData> cells_;
 
 
 public:

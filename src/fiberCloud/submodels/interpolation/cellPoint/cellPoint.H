@@ -10,6 +10,16 @@ Description
     one cellPointWeight per point: the tet of the cell (cell centre, face
     base point, two face points) that holds the point, linear in the tet
     between the cell value and the volPointInterpolation point values.
+
+    Fast path (sampleInCell): the point is tried in the tets of the cell
+    of the previous sample point first, with the test and the arithmetic
+    of cellPointWeight::findTetrahedron and
+    interpolationCellPoint::interpolate (same tets in the same order, same
+    tolerance): where the point lies in that cell the sample is the one of
+    the search path bit for bit, without the face walk's point-in-cell
+    test (a second tet search) and without the tet lists the two allocate
+    per point. Elsewhere the flow provider locates the point and calls
+    sample().
     Exact for a linear field whose point values are exact; for a smooth
     field the velocity error is O(h^2) and its gradient (the local shear
     inside one tet) O(h), with zero mean over a cell. gradU is not
@@ -46,10 +56,44 @@ class cellPoint
 :
     public interpolationModel
 {
+    //- interpolationCellPoint with its point values at hand (the fast
+    //  path's interpolation, the arithmetic of interpolate(cpw))
+    template<class Type>
+    class interpolator
+    :
+        public interpolationCellPoint<Type>
+    {
+    public:
+
+        explicit interpolator
+        (
+            const GeometricField<Type, fvPatchField, volMesh>& psi
+        )
+        :
+            interpolationCellPoint<Type>(psi)
+        {}
+
+        Type interpolate
+        (
+            const barycentric& w,
+            const triFace& fv,
+            const label celli
+        ) const
+        {
+            Type t = this->psi_[celli]*w[0];
+            t += this->psip_[fv[0]]*w[1];
+            t += this->psip_[fv[1]]*w[2];
+            t += this->psip_[fv[2]]*w[3];
+            return t;
+        }
+
+        using interpolationCellPoint<Type>::interpolate;
+    };
+
     //- Interpolators (point values made at update)
-    autoPtr<interpolationCellPoint<vector>> UInterp_;
-    autoPtr<interpolationCellPoint<vector>> OmegaInterp_;
-    autoPtr<interpolationCellPoint<scalar>> etaInterp_;
+    autoPtr<interpolator<vector>> UInterp_;
+    autoPtr<interpolator<vector>> OmegaInterp_;
+    autoPtr<interpolator<scalar>> etaInterp_;
 
 
 public:
@@ -79,6 +123,13 @@ public:
         ) override;
 
         void sample
+        (
+            const point& at,
+            const label celli,
+            fiberCore::FlowSample& s
+        ) const override;
+
+        bool sampleInCell
         (
             const point& at,
             const label celli,

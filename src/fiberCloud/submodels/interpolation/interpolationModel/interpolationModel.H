@@ -125,6 +125,20 @@ public:
             fiberCore::FlowSample& s
         ) const = 0;
 
+        //- Sample at position at if it lies in cell celli (the fast path
+        //  of a located point: no cell search); false, s unchanged: not
+        //  known to be in celli (then locate it and call sample). The
+        //  default knows nothing
+        virtual bool sampleInCell
+        (
+            const point& at,
+            const label celli,
+            fiberCore::FlowSample& s
+        ) const
+        {
+            return false;
+        }
+
         //- The values of cell celli (a point outside the domain)
         void cellValue(const label celli, fiberCore::FlowSample& s) const;
 };
