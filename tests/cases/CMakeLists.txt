@@ -30,7 +30,8 @@ if(NOT SHELLCHECK)
     set(SHELLCHECK shellcheck)  # the test then fails with "not found"
 endif()
 file(GLOB_RECURSE PROJECT_SCRIPTS CONFIGURE_DEPENDS
-    ${CMAKE_SOURCE_DIR}/tests/cases/*.sh ${CMAKE_SOURCE_DIR}/tutorials/*/Allrun
+    ${CMAKE_SOURCE_DIR}/tests/cases/*.sh ${CMAKE_SOURCE_DIR}/benchmarks/*.sh
+    ${CMAKE_SOURCE_DIR}/tutorials/*/Allrun
     ${CMAKE_SOURCE_DIR}/tutorials/*/Allclean)
 add_test(NAME lint/shellcheck
     COMMAND ${SHELLCHECK} -S warning -e SC2154,SC1090,SC1091
