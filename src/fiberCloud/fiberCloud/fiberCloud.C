@@ -53,6 +53,12 @@ struct Foam::fiberCloud::coreWork
 
     //- step: the cells of one fiber's segments
     labelList cells;
+
+    //- step, scatter: the fibers by the cell of their segment 0, the
+    //  order in which they are stepped and tracked (mesh data of
+    //  neighbouring fibers stays in cache; no result depends on it:
+    //  fibers are independent within the step). Empty after a split
+    std::vector<int> order;
 };
 
 
@@ -395,6 +401,22 @@ void Foam::fiberCloud::gather()
         fs->hasHistory[f] = chain[0]->hasHistory() ? 1 : 0;
     }
     fs->nextId = std::max(fs->nextId, long(nextFiberId_));
+
+    std::vector<int>& order = work_->order;
+    order.resize(fs->nFibers());
+    for (int f = 0; f < fs->nFibers(); ++f)
+    {
+        order[f] = f;
+    }
+    std::stable_sort
+    (
+        order.begin(), order.end(),
+        [&](const int a, const int b)
+        {
+            return segs_[fs->segBegin(a)]->cell()
+                < segs_[fs->segBegin(b)]->cell();
+        }
+    );
 }
 
 
@@ -519,8 +541,10 @@ void Foam::fiberCloud::step(const scalar t0, const scalar dt)
     const double tStep = profile_.start();
     const double ticksStep = profile_.on() ? fiberProfile::ticks() : 0;
 
-    for (int f = 0; f < all.nFibers(); ++f)
+    const std::vector<int>& order = work_->order;
+    for (int o = 0; o < all.nFibers(); ++o)
     {
+        const int f = order[o];
         const int N = all.nSegments(f);
         const int k0 = all.segBegin(f);
         const int h0 = all.hingeBegin(f);
@@ -630,6 +654,7 @@ void Foam::fiberCloud::breakFibers()
         return;
     }
     nBroken_ += cuts;
+    work_->order.clear();
     for (int f = 0; f < all.nFibers(); ++f)
     {
         if (all.id[f] >= firstNew && contact_->active())
@@ -651,8 +676,11 @@ void Foam::fiberCloud::scatter(const scalar t)
     const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
 
     std::vector<fiberSegment*> removed;
-    for (int f = 0; f < all.nFibers(); ++f)
+    const std::vector<int>& order = work_->order;
+    const bool ordered = int(order.size()) == all.nFibers();
+    for (int o = 0; o < all.nFibers(); ++o)
     {
+        const int f = ordered ? order[o] : o;
         const int k0 = all.segBegin(f);
         const int h0 = all.hingeBegin(f);
         const int N = all.nSegments(f);

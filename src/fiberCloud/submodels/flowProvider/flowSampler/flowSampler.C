@@ -202,7 +202,7 @@ void Foam::flowSampler::sample
             // Fast path: in the previous point's cell, else in the cell
             // of the point's segment (its particle's cell, same mesh
             // only): bit for bit the sample of the search below when the
-            // point is in that cell
+            // point (or its periodic image) is in that cell
             label fast = -1;
             if (hint >= 0 && a.sampleInCell(pt, hint, s))
             {
@@ -219,23 +219,30 @@ void Foam::flowSampler::sample
                 {
                     ++k;
                 }
-                const label segCell = fiberCells_[k];
-                if
-                (
-                    segCell >= 0 && segCell != hint
-                 && a.sampleInCell(pt, segCell, s)
-                )
+                // (an unwrapped point beyond a cyclic patch: its image
+                // next to the segment's cell, the one image in the mesh)
+                if (fiberCells_[k] >= 0)
                 {
-                    fast = segCell;
+                    const label segCell = segmentCell(k);
+                    const point image(pt + segShift_[k]);
+                    if
+                    (
+                        (segCell != hint || segShift_[k] != vector::zero)
+                     && a.sampleInCell(image, segCell, s)
+                    )
+                    {
+                        fast = segCell;
+                        at = image;
+                    }
                 }
             }
             if (fast >= 0)
             {
                 if (b)
                 {
-                    if (!b->sampleInCell(pt, fast, sb))
+                    if (!b->sampleInCell(at, fast, sb))
                     {
-                        b->sample(pt, fast, sb);
+                        b->sample(at, fast, sb);
                     }
                     blend(s, sb, wb);
                 }
