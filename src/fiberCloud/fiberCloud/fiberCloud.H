@@ -128,6 +128,7 @@ Usage
         logInterval   | steps between progress lines         | no       | 100
         orientationInterval | steps between orientation records (0: off) | no | 0
         eulerianFields | fields written at write times (fiberEulerianFields) | no | ()
+        profile       | per-phase CPU times with each progress line | no | false
     \endtable
     The diameter d is per segment (the particle field); the segments of
     one fiber must share it.
@@ -154,6 +155,7 @@ SourceFiles
 #include "IOdictionary.H"
 #include "OFstream.H"
 #include "fiberSegment.H"
+#include "fiberProfile.H"
 #include <chrono>
 #include <memory>
 #include <vector>
@@ -265,13 +267,15 @@ class fiberCloud
         label nContacts_;
         label nWallContacts_;
 
-        //- Fibers, segments and largest hinge angle of the last step
+        //- Fibers and segments of the last step
         label nFibersNow_;
         label nSegmentsNow_;
-        scalar maxAngle_;
 
         //- Wall clock at the last progress line
         std::chrono::steady_clock::time_point lastLog_;
+
+        //- Per-phase CPU timers (switch profile, default off)
+        fiberProfile profile_;
 
         //- Orientation records (master only)
         autoPtr<OFstream> orientationFile_;

@@ -199,6 +199,56 @@ void Foam::flowSampler::sample
         }
         else
         {
+            // Fast path: in the previous point's cell, else in the cell
+            // of the point's segment (its particle's cell, same mesh
+            // only): bit for bit the sample of the search below when the
+            // point (or its periodic image) is in that cell
+            label fast = -1;
+            if (hint >= 0 && a.sampleInCell(pt, hint, s))
+            {
+                fast = hint;
+            }
+            else if (sameMesh_ && nSeg_)
+            {
+                while
+                (
+                    k + 1 < nSeg_
+                 && distSqr(x[q], x_[k + 1], p_[k + 1], l_[k + 1])
+                  < distSqr(x[q], x_[k], p_[k], l_[k])
+                )
+                {
+                    ++k;
+                }
+                // (an unwrapped point beyond a cyclic patch: its image
+                // next to the segment's cell, the one image in the mesh)
+                if (fiberCells_[k] >= 0)
+                {
+                    const label segCell = segmentCell(k);
+                    const point image(pt + segShift_[k]);
+                    if
+                    (
+                        (segCell != hint || segShift_[k] != vector::zero)
+                     && a.sampleInCell(image, segCell, s)
+                    )
+                    {
+                        fast = segCell;
+                        at = image;
+                    }
+                }
+            }
+            if (fast >= 0)
+            {
+                if (b)
+                {
+                    if (!b->sampleInCell(at, fast, sb))
+                    {
+                        b->sample(at, fast, sb);
+                    }
+                    blend(s, sb, wb);
+                }
+                hint = fast;
+                continue;
+            }
             celli = locate(pt, hint, at);
             if (celli < 0)
             {
