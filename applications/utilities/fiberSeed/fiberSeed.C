@@ -60,6 +60,18 @@ Description
         radii inflated by 2 %; until no overlap is left (FatalError after
         relaxCoeffs/maxSweeps). The orientation distribution changes
         somewhat: the log prints the eigenvalues of <pp>.
+      - grow (any orientation; denser random 3-D packings than relax):
+        RSA of all fibers thinned to growCoeffs/startScale s0 of their
+        diameters (full length; containment at the full size), then the
+        diameters grow in steps s <- s (1 + g) to the drawn ones, and
+        after each step a collective FIRE minimisation of the overlap
+        energy sum delta^2/2 of all pairs at once (and a wall penalty;
+        cellZone: moves that leave the zone are cut back) removes the
+        overlaps (fiberGrowPacker); FatalError stating the fraction
+        reached when it jams or growCoeffs/maxSweeps run out. Lengths,
+        diameters and count are the drawn ones; the directions start
+        from the orientation distribution and turn only as far as the
+        relaxation needs: the log prints the eigenvalues of <pp>.
 
     The cloud is written with the case's writeFormat (ascii or binary):
     v1912's barycentric "coordinates" cannot be written by hand.
@@ -111,8 +123,12 @@ Usage
         orientation    | seedOrientation                        | yes      |
         seed           | seed of the random stream              | no       | 1
         maxAttempts    | failed trials for one fiber before stopping | no  | 100000
-        packing        | rsa, lattice (not random3D) or relax   | no       | rsa
+        packing        | rsa, lattice (not random3D), relax, grow | no     | rsa
         relaxCoeffs/maxSweeps | relax: sweeps before stopping   | no       | 2000
+        growCoeffs/maxSweeps | grow: FIRE iterations before stopping | no | 200000
+        growCoeffs/startScale | grow: starting diameter scale s0 | no      | 0.3
+        growCoeffs/maxGrowth | grow: largest step g of s         | no       | 0.02
+        growCoeffs/logEvery | grow: log every so many iterations | no      | 1000
     \endtable
     The same seed and dictionary give the same cloud, bit for bit.
 
@@ -127,6 +143,7 @@ Usage
 #include "seedOrientation.H"
 #include "seedRegion.H"
 #include "fiberPacker.H"
+#include "fiberGrowPacker.H"
 #include "readChoice.H"
 
 #include <algorithm>
@@ -151,13 +168,14 @@ const Enum<seedMethod> seedMethodNames
 });
 
 
-enum class packingType { rsa, lattice, relax };
+enum class packingType { rsa, lattice, relax, grow };
 
 const Enum<packingType> packingTypeNames
 ({
     { packingType::rsa, "rsa" },
     { packingType::lattice, "lattice" },
     { packingType::relax, "relax" },
+    { packingType::grow, "grow" },
 });
 
 
@@ -299,6 +317,320 @@ scalar fiberVolume(const scalar L, const scalar d)
 }
 
 
+// packing grow: thin fibers at random, grown to their size with a
+// collective relaxation after each growth step (fiberGrowPacker)
+void growPacking
+(
+    const dictionary& dict,
+    const seedRegion& region,
+    const seedMethod method,
+    const seedOrientation& orientation,
+    const scalarList& L,
+    const scalarList& a,
+    const labelList& nSeg,
+    const label maxAttempts,
+    const fiberGrowPacker::settings& growSet,
+    seedRandom& rng,
+    List<point>& centre,
+    List<vector>& dir,
+    long& nAttempts,
+    long& nSweeps
+)
+{
+    using oType = seedOrientation::orientationType;
+    using Vector3 = fiberCore::Vector3;
+    const label n = L.size();
+    const auto toFoam = [](const Vector3& x)
+    {
+        return vector(x.x(), x.y(), x.z());
+    };
+    const auto toEigen = [](const vector& x)
+    {
+        return Vector3(x.x(), x.y(), x.z());
+    };
+
+    // Start: RSA of the thin fibers (radii times s0; full length, and
+    // containment at the full size)
+    {
+        fiberPacker rsa(region.bounds(), L, a);
+        for (label f = 0; f < n; ++f)
+        {
+            for (label tries = 1; ; ++tries)
+            {
+                ++nAttempts;
+                const vector p(orientation.sample(rng));
+                point c;
+                if
+                (
+                    region.sampleCentre(p, L[f], a[f], rng, c)
+                 && region.contains(c, p, L[f], a[f])
+                 && rsa.fits(f, c, p, growSet.s0)
+                 && region.insideMesh(c, p, L[f], a[f], nSeg[f])
+                )
+                {
+                    centre[f] = c;
+                    dir[f] = p;
+                    rsa.insert(f, c, p);
+                    break;
+                }
+                if (tries >= maxAttempts)
+                {
+                    FatalErrorInFunction
+                        << "packing grow: no room for fiber " << f
+                        << " (L " << L[f] << ", d " << 2*a[f] << ") thinned"
+                        << " to growCoeffs/startScale " << growSet.s0
+                        << " after maxAttempts " << maxAttempts << " trials"
+                        << " (RSA start): lower startScale" << nl
+                        << "Nothing was written." << exit(FatalError);
+                }
+            }
+        }
+    }
+
+    std::vector<double> Lv(L.begin(), L.end());
+    std::vector<double> av(a.begin(), a.end());
+    const boundBox& bb = region.bounds();
+    fiberGrowPacker packer(Lv, av, toEigen(bb.min()), toEigen(bb.max()));
+    for (label f = 0; f < n; ++f)
+    {
+        packer.c[f] = toEigen(centre[f]);
+        packer.p[f] = toEigen(dir[f]);
+    }
+
+    // Containment at the full size throughout: box by clipping the centre
+    // (exact projection for the direction), else the move is cut back
+    const vector span(bb.span());
+    const scalar margin = 1e-12*mag(span);
+    const bool isBox = (method == seedMethod::box);
+    const bool meshEachMove = (method == seedMethod::cellZone);
+    const bool softWalls = !meshEachMove;
+    const auto inside = [&](const label f, const vector& c, const vector& p)
+    {
+        return
+            region.contains(c, p, L[f], a[f])
+         && (!meshEachMove || region.insideMesh(c, p, L[f], a[f], nSeg[f]));
+    };
+    const auto constrain = [&]
+    (
+        const int f,
+        Vector3& c,
+        Vector3& p,
+        const Vector3& c0,
+        const Vector3& p0
+    )
+    {
+        if (softWalls || inside(f, toFoam(c), toFoam(p)))
+        {
+            return false;
+        }
+        if (isBox)
+        {
+            for (const Vector3& q : {Vector3(p), p0})
+            {
+                Vector3 cc(c);
+                bool ok = true;
+                for (direction i = 0; i < 3; ++i)
+                {
+                    const scalar reach = a[f] + 0.5*L[f]*std::abs(q[i]) + margin;
+                    const scalar lo = bb.min()[i] + reach;
+                    const scalar hi = bb.max()[i] - reach;
+                    if (lo > hi)
+                    {
+                        ok = false;
+                        break;
+                    }
+                    cc[i] = std::min(std::max(cc[i], lo), hi);
+                }
+                if (ok && inside(f, toFoam(cc), toFoam(q)))
+                {
+                    c = cc;
+                    p = q;
+                    return true;
+                }
+            }
+        }
+        else if (inside(f, toFoam(c), toFoam(p0)))
+        {
+            p = p0;
+            return true;
+        }
+        else if (inside(f, toFoam(c0), toFoam(p)))
+        {
+            c = c0;
+            return true;
+        }
+        c = c0;
+        p = p0;
+        return true;
+    };
+
+    // Walls of the box and cylinder: a soft penalty on the axis ends (the
+    // cellZone keeps the constraint above)
+    fiberGrowPacker::wall walls;
+    if (method == seedMethod::box)
+    {
+        const Vector3 lo(toEigen(bb.min()));
+        const Vector3 hi(toEigen(bb.max()));
+        walls = [&, lo, hi]
+        (
+            const int f,
+            const Vector3& c,
+            const Vector3& p,
+            const double inflate,
+            Vector3& F,
+            Vector3& T
+        )
+        {
+            const double r = inflate*a[f];
+            double worst = 0;
+            for (const double side : {-0.5, 0.5})
+            {
+                const Vector3 x(c + side*L[f]*p);
+                Vector3 push(Vector3::Zero());
+                for (direction i = 0; i < 3; ++i)
+                {
+                    push[i] =
+                        std::max(0.0, lo[i] + r - x[i])
+                      - std::max(0.0, x[i] - (hi[i] - r));
+                    worst = std::max(worst, std::abs(push[i])/r);
+                }
+                F += push;
+                T += (x - c).cross(push);
+            }
+            return worst;
+        };
+    }
+    else if (method == seedMethod::cylinder)
+    {
+        const vector ax(region.cylinderAxis());
+        const Vector3 axis(toEigen(ax));
+        const Vector3 p1(toEigen(region.cylinderStart()));
+        const double H = region.cylinderHeight();
+        const double R = region.cylinderRadius();
+        walls = [&, axis, p1, H, R]
+        (
+            const int f,
+            const Vector3& c,
+            const Vector3& p,
+            const double inflate,
+            Vector3& F,
+            Vector3& T
+        )
+        {
+            const double r = inflate*a[f];
+            double worst = 0;
+            for (const double side : {-0.5, 0.5})
+            {
+                const Vector3 x(c + side*L[f]*p);
+                const double h = (x - p1).dot(axis);
+                const Vector3 radial(x - p1 - h*axis);
+                const double rho = radial.norm();
+                const double hPush =
+                    std::max(0.0, r - h) - std::max(0.0, h - (H - r));
+                const double rPush = std::max(0.0, rho - (R - r));
+                Vector3 push(hPush*axis);
+                if (rPush > 0)
+                {
+                    push -= (rPush/rho)*radial;
+                }
+                worst = std::max(worst, std::max(std::abs(hPush), rPush)/r);
+                F += push;
+                T += (x - c).cross(push);
+            }
+            return worst;
+        };
+    }
+
+    const oType type = orientation.type();
+    const Vector3 axis(toEigen(orientation.axis()));
+    const auto allowed = [&](const Vector3& p, const Vector3& w)
+    {
+        switch (type)
+        {
+            case oType::random3D:
+                return Vector3(w - w.dot(p)*p);
+            case oType::randomPlanar:
+                return Vector3(w.dot(axis)*axis);
+            default:
+                return Vector3(Vector3::Zero());
+        }
+    };
+
+    scalar vFull = 0;
+    forAll(L, f)
+    {
+        vFull += fiberVolume(L[f], 2*a[f]);
+    }
+    const auto fractionAt = [&](const scalar s)
+    {
+        scalar v = 0;
+        forAll(L, f)
+        {
+            v += fiberVolume(L[f], 2*s*a[f]);
+        }
+        return v/region.volume();
+    };
+    const auto log = [&]
+    (
+        const fiberGrowPacker::result& r,
+        const double s,
+        const double g,
+        const size_t nPairs
+    )
+    {
+        Info<< "    grow sweep " << r.sweeps << ": radius scale " << s
+            << " (volume fraction " << fractionAt(s) << "), growth " << g
+            << ", largest overlap " << r.maxOverlap << ", energy "
+            << r.energy << ", pairs " << label(nPairs) << ", dt " << r.dt
+            << ", constrained " << label(r.nConstrained) << endl;
+    };
+
+    Info<< "    grow from radius scale " << growSet.s0 << " (volume fraction "
+        << fractionAt(growSet.s0) << ")" << endl;
+    const fiberGrowPacker::result r =
+        packer.run(growSet, constrain, allowed, walls, log);
+    nSweeps = r.sweeps;
+
+    if (!r.done)
+    {
+        FatalErrorInFunction
+            << "packing grow: the fibers jammed (or growCoeffs/maxSweeps "
+            << growSet.maxSweeps << " ran out) at radius scale "
+            << r.sReached << " of the drawn diameters, i.e. volume fraction "
+            << fractionAt(r.sReached) << " of the target "
+            << vFull/region.volume() << " after " << r.sweeps
+            << " sweeps (" << r.steps << " growth steps)." << nl
+            << "Lower the target, or raise growCoeffs/maxSweeps." << nl
+            << "Nothing was written." << exit(FatalError);
+    }
+
+    for (label f = 0; f < n; ++f)
+    {
+        centre[f] = toFoam(packer.c[f]);
+        dir[f] = toFoam(packer.p[f]);
+        if (!region.contains(centre[f], dir[f], L[f], a[f]))
+        {
+            FatalErrorInFunction
+                << "packing grow: fiber " << f << " at " << centre[f]
+                << " sticks out of the region after the growth" << nl
+                << "Nothing was written." << abort(FatalError);
+        }
+        if (!region.insideMesh(centre[f], dir[f], L[f], a[f], nSeg[f]))
+        {
+            FatalErrorInFunction
+                << "packing grow: fiber " << f << " at " << centre[f]
+                << " moved out of the mesh (the region must lie within the"
+                << " mesh for packing grow with method "
+                << seedMethodNames[method] << ")" << nl
+                << "Nothing was written." << exit(FatalError);
+        }
+    }
+    Info<< "    grown in " << r.sweeps << " sweeps, " << r.steps
+        << " growth steps, " << r.builds << " pair-list builds; largest"
+        << " overlap " << r.maxOverlap << " of the inflated contact" << endl;
+}
+
+
 // Methods box, cylinder, cellZone: random sequential addition
 void seedRandomly
 (
@@ -361,6 +693,29 @@ void seedRandomly
             << exit(FatalIOError);
     }
     const bool relax = (packing == packingType::relax);
+    const bool grow = (packing == packingType::grow);
+    const dictionary& growDict = dict.subOrEmptyDict("growCoeffs");
+    fiberGrowPacker::settings growSet;
+    if (grow)
+    {
+        growSet.maxSweeps = growDict.getCheckOrDefault<label>
+        (
+            "maxSweeps", 200000, labelMinMax::ge(1)
+        );
+        growSet.s0 = growDict.getCheckOrDefault<scalar>
+        (
+            "startScale", growSet.s0, scalarMinMax(1e-3, 1)
+        );
+        growSet.gMax = growDict.getCheckOrDefault<scalar>
+        (
+            "maxGrowth", growSet.gMax, scalarMinMax(1e-4, 0.5)
+        );
+        growSet.g0 = min(growSet.g0, growSet.gMax);
+        growSet.logEvery = growDict.getCheckOrDefault<label>
+        (
+            "logEvery", 1000, labelMinMax::ge(0)
+        );
+    }
     const label maxSweeps =
         relax
       ? dict.subOrEmptyDict("relaxCoeffs").getCheckOrDefault<label>
@@ -378,6 +733,11 @@ void seedRandomly
     if (relax)
     {
         Info<< " (maxSweeps " << maxSweeps << ")";
+    }
+    if (grow)
+    {
+        Info<< " (maxSweeps " << growSet.maxSweeps << ", startScale "
+            << growSet.s0 << ", maxGrowth " << growSet.gMax << ")";
     }
     Info<< nl;
 
@@ -514,6 +874,8 @@ void seedRandomly
         return v/region.volume();
     };
 
+    long nSweepsGrow = 0;
+
     // RSA; with relax, the fibers from the first that finds no room on
     // go in overlapping: the least overlap energy of insertTrials
     // positions inside the region and mesh
@@ -521,7 +883,16 @@ void seedRandomly
     long nAttempts = 0;
     label nRsa = n;
     const label logEvery = max(label(1), n/10);
-    for (label f = 0; f < n; ++f)
+    if (grow)
+    {
+        nRsa = 0;
+        growPacking
+        (
+            dict, region, method, orientation, L, a, nSeg, maxAttempts,
+            growSet, rng, centre, dir, nAttempts, nSweepsGrow
+        );
+    }
+    for (label f = 0; f < (grow ? 0 : n); ++f)
     {
         if (f >= nRsa)
         {
@@ -748,6 +1119,10 @@ void seedRandomly
     if (relax)
     {
         Info<< ", relaxation sweeps " << nSweeps;
+    }
+    if (grow)
+    {
+        Info<< ", growth sweeps " << nSweepsGrow;
     }
     Info<< ", seeding time " << seconds << " s" << nl
         << "Orientation tensor <pp> eigenvalues " << eigenValues(A) << nl;

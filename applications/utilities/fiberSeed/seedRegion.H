@@ -104,6 +104,24 @@ public:
         return volume_;
     }
 
+    //- cylinder: start, unit axis, length, radius
+    const point& cylinderStart() const
+    {
+        return p1_;
+    }
+    const vector& cylinderAxis() const
+    {
+        return axis_;
+    }
+    scalar cylinderHeight() const
+    {
+        return height_;
+    }
+    scalar cylinderRadius() const
+    {
+        return radius_;
+    }
+
     //- A centre for a fiber of direction p, length L, radius a (false if
     //  no centre can hold it)
     bool sampleCentre

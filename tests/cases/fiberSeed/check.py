@@ -201,7 +201,7 @@ bruteWorst = checkSegmentDistance()
 mesh = ([0, 0, 0], [1e-3, 5e-4, 5e-4])
 
 summary = []
-for name in ("count", "countSeed2", "aligned", "planar", "lengths", "cylinder", "cellZone", "relax"):
+for name in ("count", "countSeed2", "aligned", "planar", "lengths", "cylinder", "cellZone", "relax", "grow"):
     cl = Cloud(name)
     checkStraight(cl)
     gap = checkNoOverlap(cl)
@@ -274,6 +274,36 @@ for name in ("count", "countSeed2", "aligned", "planar", "lengths", "cylinder", 
             fail(f"cellZone: lengths {sorted(set(cl.L))} not from the table")
     elif name == "relax":
         phiTarget(cl, 1e-3 * 5e-4 * 5e-4, 0.2)
+    elif name == "grow":
+        # random 3-D, rp 20, in the cube [0, 4e-4]^3: the fraction from the
+        # written cloud, every fiber inside the cube (no overlap: above)
+        phi = phiTarget(cl, 4e-4**3, 0.2)
+        insideBox(cl, [0, 0, 0], [4e-4] * 3)
+        if np.ptp(cl.L) > 0 or abs(cl.L[0] - 2e-4) > 1e-15 or abs(cl.D[0] - 1e-5) > 1e-18:
+            fail("grow: the fibers are not all L 2e-4, d 1e-5")
+        # Isotropy. For N independent uniform directions, D = <pp> - I/3
+        # has 5 independent components (orthonormal traceless basis), each
+        # of variance (2/3)/5/N (|pp - I/3|^2 = 2/3 exactly), so
+        # (15 N/2)|D|_F^2 is chi^2 with 5 degrees of freedom (CLT); its
+        # 1 - 1e-4 quantile is 25.74. A traceless symmetric 3x3 has
+        # max |eigenvalue| <= sqrt(2/3)|D|_F. Hence each eigenvalue is
+        # within sqrt(2/3) sqrt(2 25.74/(15 N)) of 1/3, and the order
+        # parameter S = (3 lambda_max - 1)/2 below 3/2 of that. The walls
+        # align fibers near them, but in a cube the expected <pp> is
+        # invariant under the cube's symmetries, whose only invariant
+        # symmetric tensor is a multiple of I: no bias, only sampling
+        # (taken as that of independent fibers). A nematic packing has
+        # S ~ 0.4 or more.
+        n = cl.nFibers
+        lam = np.linalg.eigvalsh(cl.P.T @ cl.P / n)
+        bound = math.sqrt(2 / 3) * math.sqrt(2 * 25.74 / (15 * n))
+        S = 1.5 * lam.max() - 0.5
+        if np.abs(lam - 1 / 3).max() > bound or S > 1.5 * bound:
+            fail(f"grow: <pp> eigenvalues {lam} (S {S:.3f}) not within {bound:.3f} of 1/3")
+        summary[-1] += (f", <pp> eigenvalues {np.round(lam, 4)} (bound 1/3 +- {bound:.3f}),"
+                        f" S {S:.3f}, phi rp {phi * 20:.2f}")
+        if phi < 0.2:
+            fail(f"grow: fraction {phi} < 0.2")
 
 # Same seed: the same files; another seed: other positions
 same = all(open(f"{case}/results/count/{f}").read() == open(f"{case}/results/countAgain/{f}").read()

@@ -1,7 +1,7 @@
 #!/bin/bash
 # fiberSeed: straight non-overlapping fibers generated in a box, a cylinder
 # and a cellZone of a small blockMesh case (count and volume-fraction
-# targets, distributions, orientations, lattice and relax packing), the
+# targets, distributions, orientations, lattice, relax and grow packing), the
 # same cloud for the same seed, and FatalIOError for bad dictionaries.
 # check.py checks the clouds (overlap with its own segment distance).
 . "$(dirname "$0")/../caseFunctions.sh" "$1"
@@ -17,7 +17,7 @@ seedCase()
     rm -rf "results/$2"
     mv 0/lagrangian/fiberCloud "results/$2" || fail "fiberSeed $1 wrote no cloud"
 }
-for name in count countSeed2 aligned planar lengths cylinder cellZone relax
+for name in count countSeed2 aligned planar lengths cylinder cellZone relax grow
 do
     seedCase "$name" "$name"
 done
