@@ -128,6 +128,7 @@ Usage
         growCoeffs/maxSweeps | grow: FIRE iterations before stopping | no | 200000
         growCoeffs/startScale | grow: starting diameter scale s0 | no      | 0.3
         growCoeffs/maxGrowth | grow: largest step g of s         | no       | 0.02
+        growCoeffs/growTolerance | grow: largest overlap/contact before a growth step | no | 0.02
         growCoeffs/logEvery | grow: log every so many iterations | no      | 1000
     \endtable
     The same seed and dictionary give the same cloud, bit for bit.
@@ -711,6 +712,10 @@ void seedRandomly
             "maxGrowth", growSet.gMax, scalarMinMax(1e-4, 0.5)
         );
         growSet.g0 = min(growSet.g0, growSet.gMax);
+        growSet.growTol = growDict.getCheckOrDefault<scalar>
+        (
+            "growTolerance", growSet.growTol, scalarMinMax(1e-3, 0.5)
+        );
         growSet.logEvery = growDict.getCheckOrDefault<label>
         (
             "logEvery", 1000, labelMinMax::ge(0)

@@ -180,6 +180,20 @@ def insideBox(cl, lo, hi):
         fail(f"{cl.name}: {np.sum(~ok)} fibers stick out of the box {lo} {hi}")
 
 
+def insideCylinder(cl):
+    """Both axis ends at least a from the mantle and the end discs of the
+    test's cylinder"""
+    p1, p2, R = np.array([1e-4, 2.5e-4, 2.5e-4]), np.array([9e-4, 2.5e-4, 2.5e-4]), 2e-4
+    ax = (p2 - p1) / np.linalg.norm(p2 - p1)
+    H = np.linalg.norm(p2 - p1)
+    a = 0.5 * cl.D
+    for X in (cl.A, cl.B):
+        h = (X - p1) @ ax
+        r = np.linalg.norm((X - p1) - h[:, None] * ax, axis=1)
+        if np.any(h < a - TOL) or np.any(h > H - a + TOL) or np.any(r > R - a + TOL):
+            fail(f"{cl.name}: a fiber sticks out of the cylinder")
+
+
 def phiTarget(cl, V, phi):
     """Reached phi and at most one fiber volume over it"""
     got = cl.volume() / V
@@ -201,7 +215,8 @@ bruteWorst = checkSegmentDistance()
 mesh = ([0, 0, 0], [1e-3, 5e-4, 5e-4])
 
 summary = []
-for name in ("count", "countSeed2", "aligned", "planar", "lengths", "cylinder", "cellZone", "relax", "grow"):
+for name in ("count", "countSeed2", "aligned", "planar", "lengths", "cylinder", "cellZone", "relax", "grow",
+             "grow25", "growCylinder"):
     cl = Cloud(name)
     checkStraight(cl)
     gap = checkNoOverlap(cl)
@@ -249,15 +264,7 @@ for name in ("count", "countSeed2", "aligned", "planar", "lengths", "cylinder", 
             fail("lengths: diameters outside uniform [4e-6, 6e-6)")
         summary[-1] += f", mean length {cl.L.mean():.6g} (4 se {4 * 2e-5 / math.sqrt(n):.2g}), sd {sd:.3g}"
     elif name == "cylinder":
-        p1, p2, R = np.array([1e-4, 2.5e-4, 2.5e-4]), np.array([9e-4, 2.5e-4, 2.5e-4]), 2e-4
-        ax = (p2 - p1) / np.linalg.norm(p2 - p1)
-        H = np.linalg.norm(p2 - p1)
-        a = 0.5 * cl.D
-        for X in (cl.A, cl.B):
-            h = (X - p1) @ ax
-            r = np.linalg.norm((X - p1) - h[:, None] * ax, axis=1)
-            if np.any(h < a - TOL) or np.any(h > H - a + TOL) or np.any(r > R - a + TOL):
-                fail("cylinder: a fiber sticks out of the cylinder")
+        insideCylinder(cl)
         # histogram: bins -45, -15, 15, 45 (30 deg wide) have weight, so
         # |phi| < 60 deg from x in the x-y plane
         phi = np.degrees(np.arctan2(cl.P[:, 1], cl.P[:, 0]))
@@ -274,13 +281,14 @@ for name in ("count", "countSeed2", "aligned", "planar", "lengths", "cylinder", 
             fail(f"cellZone: lengths {sorted(set(cl.L))} not from the table")
     elif name == "relax":
         phiTarget(cl, 1e-3 * 5e-4 * 5e-4, 0.2)
-    elif name == "grow":
+    elif name in ("grow", "grow25"):
         # random 3-D, rp 20, in the cube [0, 4e-4]^3: the fraction from the
         # written cloud, every fiber inside the cube (no overlap: above)
-        phi = phiTarget(cl, 4e-4**3, 0.2)
+        target = 0.2 if name == "grow" else 0.25
+        phi = phiTarget(cl, 4e-4**3, target)
         insideBox(cl, [0, 0, 0], [4e-4] * 3)
         if np.ptp(cl.L) > 0 or abs(cl.L[0] - 2e-4) > 1e-15 or abs(cl.D[0] - 1e-5) > 1e-18:
-            fail("grow: the fibers are not all L 2e-4, d 1e-5")
+            fail(f"{name}: the fibers are not all L 2e-4, d 1e-5")
         # Isotropy. For N independent uniform directions, D = <pp> - I/3
         # has 5 independent components (orthonormal traceless basis), each
         # of variance (2/3)/5/N (|pp - I/3|^2 = 2/3 exactly), so
@@ -298,12 +306,30 @@ for name in ("count", "countSeed2", "aligned", "planar", "lengths", "cylinder", 
         lam = np.linalg.eigvalsh(cl.P.T @ cl.P / n)
         bound = math.sqrt(2 / 3) * math.sqrt(2 * 25.74 / (15 * n))
         S = 1.5 * lam.max() - 0.5
-        if np.abs(lam - 1 / 3).max() > bound or S > 1.5 * bound:
-            fail(f"grow: <pp> eigenvalues {lam} (S {S:.3f}) not within {bound:.3f} of 1/3")
-        summary[-1] += (f", <pp> eigenvalues {np.round(lam, 4)} (bound 1/3 +- {bound:.3f}),"
+        #
+        # grow25 starts from a denser RSA (0.6 of the diameter), whose
+        # late trials favour directions that fit between their neighbours:
+        # it comes out weakly aligned, beyond this sampling bound (measured
+        # S 0.07, eigenvalue 0.049 from 1/3 against 0.048; docs). For it
+        # only "not nematic" is asserted: S < 0.3, between the isotropic
+        # phase (S = 0 plus sampling, < 0.08 here) and the nematic phase of
+        # hard rods at coexistence (Onsager: S = 0.79; simulations of
+        # spherocylinders: S >= 0.4 at the transition).
+        if name == "grow":
+            if np.abs(lam - 1 / 3).max() > bound or S > 1.5 * bound:
+                fail(f"grow: <pp> eigenvalues {lam} (S {S:.3f}) not within {bound:.3f} of 1/3")
+        elif S > 0.3:
+            fail(f"grow25: <pp> eigenvalues {lam}: S {S:.3f} > 0.3, a nematic packing")
+        summary[-1] += (f", <pp> eigenvalues {np.round(lam, 4)} (sampling bound 1/3 +- {bound:.3f}),"
                         f" S {S:.3f}, phi rp {phi * 20:.2f}")
-        if phi < 0.2:
-            fail(f"grow: fraction {phi} < 0.2")
+        if phi < target:
+            fail(f"{name}: fraction {phi} < {target}")
+    elif name == "growCylinder":
+        # the wall penalty on mantle and discs keeps every fiber inside
+        insideCylinder(cl)
+        phiTarget(cl, math.pi * 2e-4**2 * 8e-4, 0.2)
+        if cl.L.min() < 1e-4 or cl.L.max() > 2e-4:
+            fail("growCylinder: lengths outside uniform [1e-4, 2e-4)")
 
 # Same seed: the same files; another seed: other positions
 same = all(open(f"{case}/results/count/{f}").read() == open(f"{case}/results/countAgain/{f}").read()
