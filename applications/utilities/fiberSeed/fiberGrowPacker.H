@@ -103,6 +103,9 @@ public:
         double dtMin = 0.05;
         //- Log every so many iterations (0: never)
         long logEvery = 0;
+        //- The caller's RSA start: centre trials per drawn direction
+        //  (the direction is redrawn after so many failed trials)
+        long directionTries = 1000;
     };
 
     struct result

@@ -62,8 +62,10 @@ Description
         somewhat: the log prints the eigenvalues of <pp>.
       - grow (any orientation; denser random 3-D packings than relax):
         RSA of all fibers thinned to growCoeffs/startScale s0 of their
-        diameters (full length; containment at the full size), then the
-        diameters grow in steps s <- s (1 + g) to the drawn ones, and
+        diameters (full length; containment at the full size; each fiber
+        keeps its drawn direction for growCoeffs/directionTries centre
+        trials, so that a dense start does not select the directions
+        that fit), then the diameters grow in steps s <- s (1 + g) to the drawn ones, and
         after each step a collective FIRE minimisation of the overlap
         energy sum delta^2/2 of all pairs at once (and a wall penalty;
         cellZone: moves that leave the zone are cut back) removes the
@@ -130,6 +132,7 @@ Usage
         growCoeffs/maxGrowth | grow: largest step g of s         | no       | 0.02
         growCoeffs/growTolerance | grow: largest overlap/contact before a growth step | no | 0.02
         growCoeffs/logEvery | grow: log every so many iterations | no      | 1000
+        growCoeffs/directionTries | grow: start RSA centre trials per direction | no | 1000
     \endtable
     The same seed and dictionary give the same cloud, bit for bit.
 
@@ -351,15 +354,26 @@ void growPacking
     };
 
     // Start: RSA of the thin fibers (radii times s0; full length, and
-    // containment at the full size)
+    // containment at the full size). Each fiber keeps its drawn direction
+    // and only its centre is redrawn, for up to directionTries trials,
+    // so that the accepted directions are the drawn ones: redrawing the
+    // direction on every trial lets a dense start keep the directions
+    // that fit between the neighbours (aligned; docs/fiberSeed.md)
+    const label directionTries = growSet.directionTries;
+    label nRedrawn = 0;
     {
         fiberPacker rsa(region.bounds(), L, a);
         for (label f = 0; f < n; ++f)
         {
+            vector p(orientation.sample(rng));
             for (label tries = 1; ; ++tries)
             {
                 ++nAttempts;
-                const vector p(orientation.sample(rng));
+                if (tries % directionTries == 0)
+                {
+                    p = orientation.sample(rng);
+                    ++nRedrawn;
+                }
                 point c;
                 if
                 (
@@ -587,7 +601,8 @@ void growPacking
     };
 
     Info<< "    grow from radius scale " << growSet.s0 << " (volume fraction "
-        << fractionAt(growSet.s0) << ")" << endl;
+        << fractionAt(growSet.s0) << "; " << nRedrawn << " directions"
+        << " redrawn after " << directionTries << " trials)" << endl;
     const fiberGrowPacker::result r =
         packer.run(growSet, constrain, allowed, walls, log);
     nSweeps = r.sweeps;
@@ -719,6 +734,10 @@ void seedRandomly
         growSet.logEvery = growDict.getCheckOrDefault<label>
         (
             "logEvery", 1000, labelMinMax::ge(0)
+        );
+        growSet.directionTries = growDict.getCheckOrDefault<label>
+        (
+            "directionTries", growSet.directionTries, labelMinMax::ge(1)
         );
     }
     const label maxSweeps =

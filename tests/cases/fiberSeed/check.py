@@ -215,8 +215,8 @@ bruteWorst = checkSegmentDistance()
 mesh = ([0, 0, 0], [1e-3, 5e-4, 5e-4])
 
 summary = []
-for name in ("count", "countSeed2", "aligned", "planar", "lengths", "cylinder", "cellZone", "relax", "grow",
-             "grow25", "growCylinder"):
+for name in ("count", "countSeed2", "aligned", "planar", "lengths", "cylinder", "cellZone", "relax", "grow25",
+             "growCylinder"):
     cl = Cloud(name)
     checkStraight(cl)
     gap = checkNoOverlap(cl)
@@ -281,10 +281,10 @@ for name in ("count", "countSeed2", "aligned", "planar", "lengths", "cylinder", 
             fail(f"cellZone: lengths {sorted(set(cl.L))} not from the table")
     elif name == "relax":
         phiTarget(cl, 1e-3 * 5e-4 * 5e-4, 0.2)
-    elif name in ("grow", "grow25"):
-        # random 3-D, rp 20, in the cube [0, 4e-4]^3: the fraction from the
-        # written cloud, every fiber inside the cube (no overlap: above)
-        target = 0.2 if name == "grow" else 0.25
+    elif name == "grow25":
+        # random 3-D, rp 20, 25 % in the cube [0, 4e-4]^3: the fraction from
+        # the written cloud, every fiber inside the cube (no overlap: above)
+        target = 0.25
         phi = phiTarget(cl, 4e-4**3, target)
         insideBox(cl, [0, 0, 0], [4e-4] * 3)
         if np.ptp(cl.L) > 0 or abs(cl.L[0] - 2e-4) > 1e-15 or abs(cl.D[0] - 1e-5) > 1e-18:
@@ -295,31 +295,23 @@ for name in ("count", "countSeed2", "aligned", "planar", "lengths", "cylinder", 
         # (15 N/2)|D|_F^2 is chi^2 with 5 degrees of freedom (CLT); its
         # 1 - 1e-4 quantile is 25.74. A traceless symmetric 3x3 has
         # max |eigenvalue| <= sqrt(2/3)|D|_F. Hence each eigenvalue is
-        # within sqrt(2/3) sqrt(2 25.74/(15 N)) of 1/3, and the order
-        # parameter S = (3 lambda_max - 1)/2 below 3/2 of that. The walls
-        # align fibers near them, but in a cube the expected <pp> is
-        # invariant under the cube's symmetries, whose only invariant
-        # symmetric tensor is a multiple of I: no bias, only sampling
-        # (taken as that of independent fibers). A nematic packing has
-        # S ~ 0.4 or more.
+        # within sqrt(2/3) sqrt(2 25.74/(15 N)) of 1/3 (0.048 for the 986
+        # fibers here), and the order parameter S = (3 lambda_max - 1)/2
+        # below 3/2 of that. The walls align fibers near them, but in a
+        # cube the expected <pp> is invariant under the cube's symmetries,
+        # whose only invariant symmetric tensor is a multiple of I: no
+        # bias, only sampling (taken as that of independent fibers). The
+        # packer's own effects (the RSA start's redrawn directions, the
+        # rotations of the relaxation) are what this bounds: measured 0.021
+        # to 0.031 from 1/3 over seeds 1, 3, 5, 7 (docs/fiberSeed.md). The
+        # earlier start that redrew the direction on every trial gave
+        # 0.049 (S 0.073) and fails this.
         n = cl.nFibers
         lam = np.linalg.eigvalsh(cl.P.T @ cl.P / n)
         bound = math.sqrt(2 / 3) * math.sqrt(2 * 25.74 / (15 * n))
         S = 1.5 * lam.max() - 0.5
-        #
-        # grow25 starts from a denser RSA (0.6 of the diameter), whose
-        # late trials favour directions that fit between their neighbours:
-        # it comes out weakly aligned, beyond this sampling bound (measured
-        # S 0.07, eigenvalue 0.049 from 1/3 against 0.048; docs). For it
-        # only "not nematic" is asserted: S < 0.3, between the isotropic
-        # phase (S = 0 plus sampling, < 0.08 here) and the nematic phase of
-        # hard rods at coexistence (Onsager: S = 0.79; simulations of
-        # spherocylinders: S >= 0.4 at the transition).
-        if name == "grow":
-            if np.abs(lam - 1 / 3).max() > bound or S > 1.5 * bound:
-                fail(f"grow: <pp> eigenvalues {lam} (S {S:.3f}) not within {bound:.3f} of 1/3")
-        elif S > 0.3:
-            fail(f"grow25: <pp> eigenvalues {lam}: S {S:.3f} > 0.3, a nematic packing")
+        if np.abs(lam - 1 / 3).max() > bound or S > 1.5 * bound:
+            fail(f"{name}: <pp> eigenvalues {lam} (S {S:.3f}) not within {bound:.3f} of 1/3")
         summary[-1] += (f", <pp> eigenvalues {np.round(lam, 4)} (sampling bound 1/3 +- {bound:.3f}),"
                         f" S {S:.3f}, phi rp {phi * 20:.2f}")
         if phi < target:

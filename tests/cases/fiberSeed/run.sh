@@ -17,7 +17,7 @@ seedCase()
     rm -rf "results/$2"
     mv 0/lagrangian/fiberCloud "results/$2" || fail "fiberSeed $1 wrote no cloud"
 }
-for name in count countSeed2 aligned planar lengths cylinder cellZone relax grow grow25 growCylinder
+for name in count countSeed2 aligned planar lengths cylinder cellZone relax grow25 growCylinder
 do
     seedCase "$name" "$name"
 done
