@@ -304,8 +304,8 @@ for name in ("count", "countSeed2", "aligned", "planar", "lengths", "cylinder", 
         # packer's own effects (the RSA start's redrawn directions, the
         # rotations of the relaxation) are what this bounds: measured 0.021
         # to 0.031 from 1/3 over seeds 1, 3, 5, 7 (docs/fiberSeed.md). The
-        # earlier start that redrew the direction on every trial gave
-        # 0.049 (S 0.073) and fails this.
+        # earlier start that redrew the direction on every trial came out
+        # at the bound: 0.045 (seed 3, passes) and 0.049 (seed 5, fails).
         n = cl.nFibers
         lam = np.linalg.eigvalsh(cl.P.T @ cl.P / n)
         bound = math.sqrt(2 / 3) * math.sqrt(2 * 25.74 / (15 * n))
