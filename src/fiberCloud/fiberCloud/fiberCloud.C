@@ -50,6 +50,7 @@ struct Foam::fiberCloud::coreWork
     };
     std::vector<segmentRef> byFiber;
     std::vector<fiberCore::Vector3> dirs;
+    std::vector<Foam::label> xform;
     std::vector<double> lengths;
 
     //- step: the cells of one fiber's segments
@@ -317,9 +318,19 @@ void Foam::fiberCloud::startModels()
         ? contact_->nExcluded() : (lMin < cutoff ? 2 : 1);
 
     // Periodic axes from the cyclic translations (axis-aligned only)
-    fiberCore::PeriodicBox box;
-    for (const vector& s : shifts_)
+    if (rotational_)
     {
+        // The neighbour search is periodic by translations only
+        FatalErrorInFunction
+            << "Cloud " << name() << ": contacts on a mesh with a rotational"
+            << " cyclic patch pair are not supported (pairs across it would"
+            << " not be found): switch the contact model off"
+            << exit(FatalError);
+    }
+    fiberCore::PeriodicBox box;
+    for (const periodicTransform& T : shifts_)
+    {
+        const vector& s = T.s;
         const direction k = findMax(cmptMag(s));
         if (mag(s) - mag(s[k]) > 1e-9*mag(s))
         {
@@ -458,6 +469,46 @@ void Foam::fiberCloud::gather()
             x0 -= lengths[i]*dirs[i].normalized();
         }
 
+        // Across a rotational cyclic the particles beyond it hold their
+        // direction and rates in their own cell's frame: map each into the
+        // frame of the reference particle by the transform that makes the
+        // chain continuous (the image of its start hinge nearest to the
+        // chain's hinge; a parked segment: its neighbour's transform)
+        std::vector<label>& xf = work_->xform;
+        xf.assign(chain.size(), -1);
+        if (rotational_)
+        {
+            fiberCore::Vector3 xi = x0;
+            for (label i = 0; i < label(chain.size()); ++i)
+            {
+                const fiberSegment& s = *chain[i];
+                if (i > ref && s.status() < statusOutlet)
+                {
+                    const point h(s.startHinge());
+                    const point want(xi.x(), xi.y(), xi.z());
+                    scalar best = magSqr(h - want);
+                    forAll(shifts_, j)
+                    {
+                        const scalar e = magSqr(shifts_[j].map(h) - want);
+                        if (e < best)
+                        {
+                            best = e;
+                            xf[i] = j;
+                        }
+                    }
+                }
+                else if (i > ref)
+                {
+                    xf[i] = xf[i - 1];
+                }
+                if (xf[i] >= 0)
+                {
+                    dirs[i] = toEigen(shifts_[xf[i]].rotate(s.direction()));
+                }
+                xi += lengths[i]*dirs[i].normalized();
+            }
+        }
+
         fiberCore::FiberMaterial m;
         m.d = d;
         m.E = E_;
@@ -470,10 +521,21 @@ void Foam::fiberCloud::gather()
         for (label i = 0; i < label(chain.size()); ++i)
         {
             const fiberSegment& s = *chain[i];
-            fs->v[k0 + i] = toEigen(s.v());
-            fs->w[k0 + i] = toEigen(s.w());
-            fs->vHist[k0 + i] = toEigen(s.vHist());
-            fs->wHist[k0 + i] = toEigen(s.wHist());
+            if (xf[i] >= 0)
+            {
+                const periodicTransform& T = shifts_[xf[i]];
+                fs->v[k0 + i] = toEigen(T.rotate(s.v()));
+                fs->w[k0 + i] = toEigen(T.rotate(s.w()));
+                fs->vHist[k0 + i] = toEigen(T.rotate(s.vHist()));
+                fs->wHist[k0 + i] = toEigen(T.rotate(s.wHist()));
+            }
+            else
+            {
+                fs->v[k0 + i] = toEigen(s.v());
+                fs->w[k0 + i] = toEigen(s.w());
+                fs->vHist[k0 + i] = toEigen(s.vHist());
+                fs->wHist[k0 + i] = toEigen(s.wHist());
+            }
             segs_.push_back(chain[i]);
             family_.push_back(s.family());
             familyIndex_.push_back(s.familyIndex());
@@ -806,18 +868,30 @@ void Foam::fiberCloud::scatter(const scalar t)
                 // a cyclic pair (shift it back in) or out of the domain
                 point target = c;
                 label celli = mesh_.findCell(c);
-                for (const vector& shift : shifts_)
+                label used = -1;
+                forAll(shifts_, j)
                 {
                     if (celli >= 0)
                     {
                         break;
                     }
-                    celli = mesh_.findCell(c + shift);
-                    target = c + shift;
+                    target = shifts_[j].map(c);
+                    celli = mesh_.findCell(target);
+                    used = j;
                 }
                 if (celli >= 0)
                 {
                     s.relocate(target, celli);
+                    if (used >= 0 && shifts_[used].rotates)
+                    {
+                        // Into the frame of the cell that holds it
+                        const periodicTransform& T = shifts_[used];
+                        s.direction() = T.rotate(s.direction());
+                        s.v() = T.rotate(s.v());
+                        s.w() = T.rotate(s.w());
+                        s.vHist() = T.rotate(s.vHist());
+                        s.wHist() = T.rotate(s.wHist());
+                    }
                 }
                 else
                 {
@@ -966,11 +1040,17 @@ Foam::fiberCloud::fiberCloud
         work_.reset(new coreWork());
         readProperties();
         readState();
-        shifts_ = periodicShifts(mesh_);
+        shifts_ = periodicTransforms(mesh_);
+        rotational_ = anyRotates(shifts_);
         if (shifts_.size())
         {
-            Info<< "fiberCloud " << name() << ": periodic translations "
-                << shifts_ << nl << endl;
+            Info<< "fiberCloud " << name() << ": periodic "
+                << (rotational_ ? "transforms" : "translations");
+            for (const periodicTransform& T : shifts_)
+            {
+                Info<< ' ' << T;
+            }
+            Info<< nl << endl;
         }
     }
 }

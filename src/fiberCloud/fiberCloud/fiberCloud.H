@@ -39,9 +39,9 @@ Description
       5. scatter: each particle is tracked to its segment's new centre
          (particle::track through the internal faces; a segment that
          stops on a boundary face short of its centre is relocated by an
-         octree search, shifted back into the mesh across a translational
-         cyclic pair when it left through one: see periodicShifts.H) and
-         takes its new direction. The chains stay unwrapped: a fiber
+         octree search, mapped back into the mesh across a cyclic pair
+         when it left through one: see periodicShifts.H) and takes its new
+         direction (rotated with the map across a rotational cyclic). The chains stay unwrapped: a fiber
          across a periodic boundary keeps its continuous hinges, its
          particles lie on both sides. A centre outside the mesh parks the
          particle on the boundary face where it stopped: status 2 beyond a
@@ -156,6 +156,7 @@ SourceFiles
 #include "OFstream.H"
 #include "fiberSegment.H"
 #include "fiberProfile.H"
+#include "periodicShifts.H"
 #include <chrono>
 #include <memory>
 #include <vector>
@@ -280,8 +281,12 @@ class fiberCloud
         //- Orientation records (master only)
         autoPtr<OFstream> orientationFile_;
 
-        //- Translations of the mesh's periodic (cyclic) patch pairs
-        List<vector> shifts_;
+        //- Transforms of the mesh's periodic (cyclic) patch pairs
+        List<periodicTransform> shifts_;
+
+        //- Some of them rotate (a rotational cyclic: directions and rates
+        //  are rotated with the positions)
+        bool rotational_ = false;
 
         //- Eulerian fields written at write times (keyword eulerianFields,
         //  see fiberEulerianFields; empty: none)

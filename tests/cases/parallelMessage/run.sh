@@ -1,11 +1,13 @@
 #!/bin/bash
 # fiberFoam -parallel stops at once with an explicit message (parallel runs
 # are not supported yet), exit status non-zero, before reading the case.
-# So does a mesh with a rotational cyclic pair (a 90 degree sector): the
-# chains are unwrapped by translations only.
+# A rotational cyclic pair (a 90 degree sector) runs (the chains are unwrapped
+# by rigid transforms, see tests/cases/rotationalCyclic), but not with the
+# contact model (no neighbour search across it: a message); a cyclicAMI pair
+# stops with a message naming the patch.
 . "$(dirname "$0")/../caseFunctions.sh" "$1"
 
-requireTools blockMesh fiberSeed fiberFoam
+requireTools blockMesh foamDictionary fiberSeed fiberFoam
 rm -rf "$runDir" && mkdir -p "$runDir"
 "$PYTHON" "$testDir/../outlet/setup.py" "$runDir" "$testDir/../fiberCases" || fail "setup.py"
 cd "$runDir" || fail "no case"
@@ -24,10 +26,32 @@ cp "$testDir/sector/blockMeshDict" system/
 cp "$testDir/sector/fibers.csv" constant/
 runStep -s sector blockMesh
 runStep -s sector fiberSeed
-if fiberFoam >log.fiberFoam.sector 2>&1
+runStep -s sector fiberFoam
+grep -q "periodic transforms" log.fiberFoam.sector \
+    || { cat log.fiberFoam.sector 1>&2; fail "no periodic transforms logged for the sector"; }
+cp constant/fiberCloudProperties constant/fiberCloudProperties.orig
+foamDictionary -entry contact -set \
+    "{ model excludedVolume; excludedVolumeCoeffs { nu 1e-3; shearRateRef 1; } }" \
+    constant/fiberCloudProperties >/dev/null || fail "could not set the contact model"
+if fiberFoam >log.fiberFoam.sectorContact 2>&1
 then
-    fail "fiberFoam ran on a mesh with a rotational cyclic"
+    fail "fiberFoam ran with contacts on a mesh with a rotational cyclic"
 fi
-grep -q "patch side0 of type cyclic (rotational) is not supported" log.fiberFoam.sector \
-    || { cat log.fiberFoam.sector 1>&2; fail "no explicit message for the rotational cyclic"; }
+grep -q "contacts on a mesh with a rotational cyclic patch pair are not supported" \
+    log.fiberFoam.sectorContact \
+    || { cat log.fiberFoam.sectorContact 1>&2; fail "no explicit message for contacts with a rotational cyclic"; }
+cp constant/fiberCloudProperties.orig constant/fiberCloudProperties
+
+# cyclicAMI: the same sector with the pair as cyclicAMI
+sed 's/type            cyclic;/type            cyclicAMI;/' "$testDir/sector/blockMeshDict" \
+    > system/blockMeshDict
+rm -rf constant/polyMesh 0.* [1-9]*
+runStep -s ami blockMesh
+runStep -s ami fiberSeed
+if fiberFoam >log.fiberFoam.ami 2>&1
+then
+    fail "fiberFoam ran on a mesh with a cyclicAMI pair"
+fi
+grep -q "patch side0 of type cyclicAMI is not supported" log.fiberFoam.ami \
+    || { cat log.fiberFoam.ami 1>&2; fail "no explicit message for the cyclicAMI pair"; }
 echo "parallelMessage: passed"

@@ -42,14 +42,44 @@ namespace
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+void Foam::flowSampler::rotateBack
+(
+    fiberCore::FlowSample& s,
+    const label xf
+) const
+{
+    if (xf < 0 || !shifts_[xf].rotates)
+    {
+        return;
+    }
+    const tensor& R = shifts_[xf].R;
+    fiberCore::Matrix3 Re;
+    for (direction i = 0; i < 3; ++i)
+    {
+        for (direction j = 0; j < 3; ++j)
+        {
+            Re(i, j) = R(i, j);
+        }
+    }
+    s.u = Re.transpose()*s.u;
+    s.Omega = Re.transpose()*s.Omega;
+    if (s.hasGradU)
+    {
+        s.gradU = Re.transpose()*s.gradU*Re;
+    }
+}
+
+
 Foam::label Foam::flowSampler::locate
 (
     const point& pt,
     const label hint,
-    point& at
+    point& at,
+    label& xf
 ) const
 {
     at = pt;
+    xf = -1;
     label celli = -1;
     if (hint >= 0)
     {
@@ -59,14 +89,19 @@ Foam::label Foam::flowSampler::locate
     {
         celli = search_.findCell(pt, -1);
     }
-    for (const vector& shift : shifts_)
+    forAll(shifts_, j)
     {
         if (celli >= 0)
         {
             break;
         }
-        at = pt + shift;
+        at = shifts_[j].map(pt);
         celli = search_.findCell(at, -1);
+        xf = j;
+    }
+    if (celli < 0)
+    {
+        xf = -1;
     }
     return celli;
 }
@@ -88,7 +123,8 @@ Foam::label Foam::flowSampler::segmentCell(const int k) const
     else
     {
         point at;
-        celli = locate(pc, seed_, at);
+        label xf;
+        celli = locate(pc, seed_, at, xf);
         if (celli < 0)
         {
             ++nOutside_;
@@ -99,12 +135,12 @@ Foam::label Foam::flowSampler::segmentCell(const int k) const
     // The particle lies in the mesh, the unwrapped chain may not: the
     // image of the centre closest to the cell centre
     const point& cc = flowMesh_.C()[celli];
-    vector best(Zero);
-    for (const vector& shift : shifts_)
+    label best = -1;
+    forAll(shifts_, j)
     {
-        if (magSqr(pc + shift - cc) < magSqr(pc + best - cc))
+        if (magSqr(shifts_[j].map(pc) - cc) < magSqr(image(pc, best) - cc))
         {
-            best = shift;
+            best = j;
         }
     }
     segCell_[k] = celli;
@@ -123,7 +159,7 @@ Foam::flowSampler::flowSampler
 :
     flowMesh_(flowMesh),
     search_(flowMesh),
-    shifts_(periodicShifts(flowMesh)),
+    shifts_(periodicTransforms(flowMesh)),
     sameMesh_(&flowMesh == &fiberMesh),
     seed_(-1),
     x_(nullptr),
@@ -157,7 +193,7 @@ void Foam::flowSampler::setFiber
     p_ = p;
     l_ = l;
     segCell_.assign(nSeg_, -2);
-    segShift_.assign(nSeg_, Zero);
+    segShift_.assign(nSeg_, -1);
     seed_ = (sameMesh_ && nSeg_) ? cells[0] : -1;
 }
 
@@ -182,6 +218,7 @@ void Foam::flowSampler::sample
 
         point at = pt;
         label celli = -1;
+        label xf = -1;
         if (!a.perPoint() && nSeg_)
         {
             // The nearest segment, forward along the chain
@@ -195,7 +232,8 @@ void Foam::flowSampler::sample
                 ++k;
             }
             celli = segmentCell(k);
-            at = pt + segShift_[k];
+            xf = segShift_[k];
+            at = image(pt, xf);
         }
         else
         {
@@ -224,15 +262,16 @@ void Foam::flowSampler::sample
                 if (fiberCells_[k] >= 0)
                 {
                     const label segCell = segmentCell(k);
-                    const point image(pt + segShift_[k]);
+                    const point im(image(pt, segShift_[k]));
                     if
                     (
-                        (segCell != hint || segShift_[k] != vector::zero)
-                     && a.sampleInCell(image, segCell, s)
+                        (segCell != hint || segShift_[k] >= 0)
+                     && a.sampleInCell(im, segCell, s)
                     )
                     {
                         fast = segCell;
-                        at = image;
+                        at = im;
+                        xf = segShift_[k];
                     }
                 }
             }
@@ -246,10 +285,11 @@ void Foam::flowSampler::sample
                     }
                     blend(s, sb, wb);
                 }
+                rotateBack(s, xf);
                 hint = fast;
                 continue;
             }
-            celli = locate(pt, hint, at);
+            celli = locate(pt, hint, at, xf);
             if (celli < 0)
             {
                 // Outside the domain: nearest cell centre value
@@ -272,6 +312,7 @@ void Foam::flowSampler::sample
             b->sample(at, celli, sb);
             blend(s, sb, wb);
         }
+        rotateBack(s, xf);
     }
 }
 

@@ -19,8 +19,11 @@ Description
     meshSearch::findCell by a face walk from the cell of the fiber's first
     segment for the first point, from the previous point's cell after that
     (the samples run along the chain); the octree search when the walk
-    fails; then the point shifted by the mesh's cyclic translations (the
-    chains are unwrapped, see periodicShifts.H); a point outside the
+    fails; then the point mapped by the mesh's cyclic transforms (the
+    chains are unwrapped, see periodicShifts.H; across a rotational
+    cyclic the sampled velocity, rotation rate and velocity gradient are
+    rotated back into the unwrapped frame, the viscosity is kept); a
+    point outside the
     domain after that takes the values of the nearest cell centre and is
     counted (nOutside).
 
@@ -46,6 +49,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "meshSearch.H"
 #include "interpolationModel.H"
+#include "periodicShifts.H"
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -66,8 +70,8 @@ class flowSampler
         //- Point location on the flow mesh
         meshSearch search_;
 
-        //- Translations of the flow mesh's periodic (cyclic) pairs
-        List<vector> shifts_;
+        //- Transforms of the flow mesh's periodic (cyclic) pairs
+        List<periodicTransform> shifts_;
 
         //- The fiber case's cells are the flow mesh's cells
         bool sameMesh_;
@@ -82,10 +86,11 @@ class flowSampler
         mutable const double* l_;
         mutable int nSeg_;
 
-        //- Per segment: flow cell (-2: not located yet) and the shift
-        //  of its points into the cell's periodic image
+        //- Per segment: flow cell (-2: not located yet) and the
+        //  transform (index in shifts_, -1: none) of its points into the
+        //  cell's periodic image
         mutable std::vector<label> segCell_;
-        mutable std::vector<vector> segShift_;
+        mutable std::vector<label> segShift_;
 
         //- Sample points found outside the flow domain
         mutable label nOutside_;
@@ -93,8 +98,25 @@ class flowSampler
 
     // Private Member Functions
 
-        //- Locate pt (from hint): its cell and position, -1 outside
-        label locate(const point& pt, const label hint, point& at) const;
+        //- Locate pt (from hint): its cell, position and transform
+        //  (index in shifts_, -1: none); cell -1 outside
+        label locate
+        (
+            const point& pt,
+            const label hint,
+            point& at,
+            label& xf
+        ) const;
+
+        //- The image of pt by transform xf (-1: pt)
+        point image(const point& pt, const label xf) const
+        {
+            return xf < 0 ? pt : shifts_[xf].map(pt);
+        }
+
+        //- A sample at the image of a point back into the unwrapped
+        //  frame (transform xf): u and Omega by R^T, gradU by R^T G R
+        void rotateBack(fiberCore::FlowSample& s, const label xf) const;
 
         //- The flow cell of segment k (located on first use)
         label segmentCell(const int k) const;
