@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """rotationalCyclic: rigid fibers co-rotating with the frozen solid-body
 rotation U = Omega x r through the rotational cyclic pair of a 90 degree
-sector (run.sh). Usage: check.py <runDir> <fiberCases dir>
+sector (run.sh). Usage: check.py <runDir> <fiberCases dir> [case [structural]]
 
 Expected (exact for a rigid fiber in a rigid rotation, which is its own
 force- and torque-free motion): every segment centre keeps its radius and z,
@@ -39,7 +39,13 @@ sys.path.insert(0, sys.argv[2])
 from fiberCases import readCloud, times
 
 run = sys.argv[1]
-case = f"{run}/fibers"
+case = f"{run}/{sys.argv[3] if len(sys.argv) > 3 else 'fibers'}"
+# "structural": cellPoint interpolation (point values by inverse-distance
+# averaging, not exact for the linear field): no error bound is derived, the
+# accuracy is printed only (z too: the point-interpolated gradient has
+# du_x/dz != 0 near the walls, so Omega tilts); chain continuity, status,
+# segment count, length and the crossings are asserted as for the exact run
+structural = len(sys.argv) > 4 and sys.argv[4] == "structural"
 OMEGA = 100.0
 SECTOR = 0.5*math.pi
 eps, n = OMEGA*1e-4, 500
@@ -130,7 +136,7 @@ for t in ts[1:]:
 for what, tol in (("r", tolPos), ("z", tolExact), ("pz", 1e-9), ("ang", tolAng),
                   ("gap", tolExact)):
     print(f"max |d{what}| {worst[what]:.3e} (tolerance {tol:.3e})")
-    if worst[what] > tol:
+    if worst[what] > tol and not (structural and what != "gap"):
         failures.append(f"segment {what} changed by {worst[what]:.3e} > {tol:.3e}")
 if len(crossed) < nSeg0:
     failures.append(f"segments seen across the pair: {sorted(crossed)}"
@@ -157,11 +163,11 @@ for fid in (0, 1):
 print(f"orientations: max |d theta - Omega t| {worstPhase:.3e} (tolerance {tolAng:.3e}),"
       f" max |d r| {worstRad:.3e} (tolerance {tolPos:.3e}), max angle to radial"
       f" {worstE:.3e} (tolerance {tolAng:.3e}), crossings {nCross}")
-if worstPhase > tolAng:
+if worstPhase > tolAng and not structural:
     failures.append(f"centre angle off Omega t by {worstPhase:.3e}")
-if worstRad > tolPos:
+if worstRad > tolPos and not structural:
     failures.append(f"centre radius changed by {worstRad:.3e}")
-if worstE > tolAng:
+if worstE > tolAng and not structural:
     failures.append(f"p0 or e angle to the radial direction changed by {worstE:.3e}")
 if min(nCross.values()) < 3:
     failures.append(f"crossings of the pair {nCross}, expected 3 per fiber")

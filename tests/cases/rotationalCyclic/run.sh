@@ -7,10 +7,12 @@
 # a four-segment rigid fiber turned by Omega t = 5 rad (three crossings).
 # check.py asserts the co-rotation (radius, z, angle to the radial direction,
 # centre angle Omega t modulo the sector), the chain continuity across the
-# pair in the written particle fields, no segment lost or parked.
+# pair in the written particle fields, no segment lost or parked. The same
+# with cellPoint interpolation (not exact for this field: structural checks
+# only, the accuracy printed).
 . "$(dirname "$0")/../caseFunctions.sh" "$1"
 
-requireTools blockMesh postProcess fiberSeed fiberFoam
+requireTools blockMesh postProcess foamDictionary fiberSeed fiberFoam
 freshCase "$testDir"
 
 (
@@ -22,16 +24,26 @@ freshCase "$testDir"
     "$PYTHON" ../setup.py U . || fail "setup.py U"
 ) || fail "sector"
 
-(
-    cd fibers || exit 1
-    cp -r ../sector/constant/polyMesh constant/
-    "$PYTHON" ../setup.py fibers > constant/fibers.csv || fail "setup.py fibers"
-    runStep fiberSeed
-    runStep fiberFoam
-    grep -q "periodic transforms" log.fiberFoam || fail "no periodic transforms in the log"
-    grep -q "cells, the fiber case's mesh" log.fiberFoam \
-        || fail "the fiber case's mesh was not recognised as the flow mesh"
-) || fail "fibers"
+for mode in cellCentreGradient cellPoint
+do
+    dir="fibers-$mode"
+    cp -r fibers "$dir"
+    (
+        cd "$dir" || exit 1
+        cp -r ../sector/constant/polyMesh constant/
+        foamDictionary -entry flowProvider/frozenCoeffs/interpolation -set "$mode" \
+            constant/fiberCloudProperties >/dev/null || fail "$dir: interpolation"
+        "$PYTHON" ../setup.py fibers > constant/fibers.csv || fail "setup.py fibers"
+        runStep fiberSeed
+        runStep fiberFoam
+        grep -q "periodic transforms" log.fiberFoam || fail "$dir: no periodic transforms in the log"
+        grep -q "cells, the fiber case's mesh" log.fiberFoam \
+            || fail "$dir: the fiber case's mesh was not recognised as the flow mesh"
+    ) || fail "$dir"
+done
 
-"$PYTHON" "$testDir/check.py" "$runDir" "$testDir/../fiberCases" || fail "check.py"
+"$PYTHON" "$testDir/check.py" "$runDir" "$testDir/../fiberCases" fibers-cellCentreGradient \
+    || fail "check.py (cellCentreGradient)"
+"$PYTHON" "$testDir/check.py" "$runDir" "$testDir/../fiberCases" fibers-cellPoint structural \
+    || fail "check.py (cellPoint)"
 echo "rotationalCyclic: passed"
