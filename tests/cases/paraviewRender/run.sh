@@ -30,11 +30,30 @@ nSeg="$(grep -o 'Seeded [0-9]* fibers, [0-9]* segments' "$base/fibers/log.fiberS
 [ -n "$nSeg" ] && [ "$nSeg" -gt 0 ] || fail "could not read the segment count from log.fiberSeed"
 
 cd "$base" || fail "cannot enter $base"
-# -a: a free display number; ParaView needs an X server for its render window
-xvfb-run -a -s "-screen 0 1024x768x24" pvpython "$testDir/render.py" "$base/fibers" fibers.png "$nSeg" \
-    >log.pvpython.fibers 2>&1 || { cat log.pvpython.fibers; fail "pvpython on the fibers case"; }
-xvfb-run -a -s "-screen 0 1024x768x24" pvpython "$testDir/render.py" "$base/empty" empty.png -1 \
-    >log.pvpython.empty 2>&1 || { cat log.pvpython.empty; fail "pvpython on the empty case"; }
+# render <case> <png> <expected points>: pvpython under xvfb-run (-a: a free
+# display number; ParaView needs an X server for its render window). A
+# render window that cannot reach the X server (Xvfb lost under load, or a
+# display number raced by another xvfb-run on the machine) is retried, up
+# to three tries; any other failure fails at once
+render()
+{
+    local name="${1##*/}" try
+    for try in 1 2 3
+    do
+        if xvfb-run -a -s "-screen 0 1024x768x24" pvpython "$testDir/render.py" "$1" "$2" "$3" \
+            >"log.pvpython.$name" 2>&1
+        then
+            return 0
+        fi
+        grep -q "bad X server connection\|cannot open display" "log.pvpython.$name" || break
+        echo "paraviewRender: no X server connection for $name (try $try), retrying"
+        sleep 2
+    done
+    cat "log.pvpython.$name"
+    fail "pvpython on the $name case"
+}
+render "$base/fibers" fibers.png "$nSeg"
+render "$base/empty" empty.png -1
 grep "^POINTS" log.pvpython.fibers log.pvpython.empty
 
 "$PYTHON" "$testDir/comparePixels.py" fibers.png empty.png "$nSeg" || fail "render comparison"
