@@ -142,48 +142,27 @@ Foam::scalar Foam::fiberPacker::minRatio
     scalar ratio = 1;
     for (const piece* q = begin; q != end; ++q)
     {
-        int ijk[3];
-        cellIndex(q->c, ijk);
-        const int i0 = std::max(ijk[0] - 1, 0);
-        const int i1 = std::min(ijk[0] + 1, n_[0] - 1);
-        const int j0 = std::max(ijk[1] - 1, 0);
-        const int j1 = std::min(ijk[1] + 1, n_[1] - 1);
-        const int k0 = std::max(ijk[2] - 1, 0);
-        const int k1 = std::min(ijk[2] + 1, n_[2] - 1);
-        for (int i = i0; i <= i1; ++i)
+        const bool walked = forEachNear(q->c, [&](const piece& r)
         {
-            for (int j = j0; j <= j1; ++j)
+            const double reach = q->reach + r.reach;
+            if (r.fiber == f || (q->c - r.c).squaredNorm() >= reach*reach)
             {
-                for (int k = k0; k <= k1; ++k)
-                {
-                    const auto& list = cells_[(size_t(i)*n_[1] + j)*n_[2] + k];
-                    for (const int o : list)
-                    {
-                        const piece& r = pieces_[o];
-                        const double reach = q->reach + r.reach;
-                        if
-                        (
-                            r.fiber == f
-                         || (q->c - r.c).squaredNorm() >= reach*reach
-                        )
-                        {
-                            continue;
-                        }
-                        const double contact = q->seg.a + r.seg.a;
-                        const fiberCore::ClosestPoints cp =
-                            fiberCore::closestPoints(q->seg, r.seg);
-                        const double d2 = cp.G.squaredNorm();
-                        if (d2 < sqr(ratio*contact))
-                        {
-                            ratio = std::sqrt(d2)/contact;
-                            if (ratio < stop)
-                            {
-                                return ratio;
-                            }
-                        }
-                    }
-                }
+                return true;
             }
+            const double contact = q->seg.a + r.seg.a;
+            const fiberCore::ClosestPoints cp =
+                fiberCore::closestPoints(q->seg, r.seg);
+            const double d2 = cp.G.squaredNorm();
+            if (d2 < sqr(ratio*contact))
+            {
+                ratio = std::sqrt(d2)/contact;
+                return ratio >= stop;
+            }
+            return true;
+        });
+        if (!walked)
+        {
+            return ratio;
         }
     }
     return ratio;
@@ -225,61 +204,38 @@ Foam::scalar Foam::fiberPacker::overlap
     fiberCore::Vector3 T(fiberCore::Vector3::Zero());
     for (const piece& q : trial_)
     {
-        int ijk[3];
-        cellIndex(q.c, ijk);
-        const int i0 = std::max(ijk[0] - 1, 0);
-        const int i1 = std::min(ijk[0] + 1, n_[0] - 1);
-        const int j0 = std::max(ijk[1] - 1, 0);
-        const int j1 = std::min(ijk[1] + 1, n_[1] - 1);
-        const int k0 = std::max(ijk[2] - 1, 0);
-        const int k1 = std::min(ijk[2] + 1, n_[2] - 1);
-        for (int i = i0; i <= i1; ++i)
+        forEachNear(q.c, [&](const piece& r)
         {
-            for (int j = j0; j <= j1; ++j)
+            const double contact = inflate*(q.seg.a + r.seg.a);
+            const double reach = 0.5*(q.seg.l + r.seg.l) + contact;
+            if (r.fiber == f || (q.c - r.c).squaredNorm() >= reach*reach)
             {
-                for (int k = k0; k <= k1; ++k)
-                {
-                    const auto& list = cells_[(size_t(i)*n_[1] + j)*n_[2] + k];
-                    for (const int o : list)
-                    {
-                        const piece& r = pieces_[o];
-                        const double contact = inflate*(q.seg.a + r.seg.a);
-                        const double reach =
-                            0.5*(q.seg.l + r.seg.l) + contact;
-                        if
-                        (
-                            r.fiber == f
-                         || (q.c - r.c).squaredNorm() >= reach*reach
-                        )
-                        {
-                            continue;
-                        }
-                        const fiberCore::ClosestPoints cp =
-                            fiberCore::closestPoints(q.seg, r.seg);
-                        const double dist = cp.G.norm();
-                        if (dist >= contact)
-                        {
-                            continue;
-                        }
-                        const double delta = contact - dist;
-                        E += sqr(delta/contact);
-                        // Crossing axes (dist 0): push along q's normal
-                        // towards any side, fixed by the geometry
-                        fiberCore::Vector3 n =
-                            (dist > 1e-12*contact)
-                          ? fiberCore::Vector3(-cp.G/dist)
-                          : q.seg.p.cross(r.seg.p);
-                        if (n.norm() < 1e-12)
-                        {
-                            n = q.seg.p.unitOrthogonal();
-                        }
-                        n.normalize();
-                        F += delta*n;
-                        T += (q.seg.at(cp.sA) - ce).cross(delta*n);
-                    }
-                }
+                return true;
             }
-        }
+            const fiberCore::ClosestPoints cp =
+                fiberCore::closestPoints(q.seg, r.seg);
+            const double dist = cp.G.norm();
+            if (dist >= contact)
+            {
+                return true;
+            }
+            const double delta = contact - dist;
+            E += sqr(delta/contact);
+            // Crossing axes (dist 0): push along q's normal towards any
+            // side, fixed by the geometry
+            fiberCore::Vector3 n =
+                (dist > 1e-12*contact)
+              ? fiberCore::Vector3(-cp.G/dist)
+              : q.seg.p.cross(r.seg.p);
+            if (n.norm() < 1e-12)
+            {
+                n = q.seg.p.unitOrthogonal();
+            }
+            n.normalize();
+            F += delta*n;
+            T += (q.seg.at(cp.sA) - ce).cross(delta*n);
+            return true;
+        });
     }
     push = vector(F.x(), F.y(), F.z());
     torque = vector(T.x(), T.y(), T.z());

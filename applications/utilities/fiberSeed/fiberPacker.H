@@ -37,6 +37,7 @@ Usage
 #include "labelVector.H"
 #include "geometry/ClosestPoints.H"
 
+#include <algorithm>
 #include <vector>
 
 namespace Foam
@@ -72,6 +73,36 @@ class fiberPacker
 
     //- Grid indices of a point (clamped to the grid)
     void cellIndex(const fiberCore::Vector3& x, int ijk[3]) const;
+
+    //- Call visit(r) for each placed piece r in the 27 grid cells around
+    //  x (the neighbour stencil of the class description), in grid order;
+    //  visit returns false to stop the walk. False: stopped
+    template<class Visit>
+    bool forEachNear(const fiberCore::Vector3& x, Visit&& visit) const
+    {
+        int ijk[3];
+        cellIndex(x, ijk);
+        const int i1 = std::min(ijk[0] + 1, n_[0] - 1);
+        const int j1 = std::min(ijk[1] + 1, n_[1] - 1);
+        const int k1 = std::min(ijk[2] + 1, n_[2] - 1);
+        for (int i = std::max(ijk[0] - 1, 0); i <= i1; ++i)
+        {
+            for (int j = std::max(ijk[1] - 1, 0); j <= j1; ++j)
+            {
+                for (int k = std::max(ijk[2] - 1, 0); k <= k1; ++k)
+                {
+                    for (const int o : cells_[(size_t(i)*n_[1] + j)*n_[2] + k])
+                    {
+                        if (!visit(pieces_[o]))
+                        {
+                            return false;
+                        }
+                    }
+                }
+            }
+        }
+        return true;
+    }
 
     //- The least axis distance over (a_i + a_j) of the pieces [begin, end)
     //  to the placed pieces of other fibers, stopping below stop (capped
