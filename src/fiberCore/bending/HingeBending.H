@@ -68,6 +68,8 @@ Vector3 hingeMoment
 //- Pi = I - m m^T, m the unit mean direction of the hinge (implicit form)
 Matrix3 bendingProjector(const Vector3& pPrev, const Vector3& p);
 
+class HingeLaw;
+
 //- Bending settings handed to the chain solve
 struct HingeBending
 {
@@ -76,6 +78,9 @@ struct HingeBending
 
     //- Linearise the moments into the chain system
     bool implicit = true;
+
+    //- The hinge spring (not owned); null: LinearHinge
+    const HingeLaw* law = nullptr;
 };
 
 } // End namespace fiberCore

@@ -83,17 +83,16 @@ fiberCore::PairContact fiberCore::pairContact
     pc.fN = par.ev.force(h);
     pc.force = pc.fN*pc.n;
 
-    if (par.mu > 0.0)
+    if (par.hasFriction())
     {
         const Vector3 dv =
             (vA + wA.cross(pc.point - A.x0))
           - (vB + wB.cross(pc.point - B.x0));
-        const Vector3 dvt = dv - dv.dot(pc.n)*pc.n;
-        const double den = std::sqrt(dvt.squaredNorm() + par.epsV*par.epsV);
-        if (den > 0.0)
+        Vector3 f;
+        if (par.frictionForce(pc.fN, pc.n, dv, f))
         {
-            // Friction on A is -mu fN dvt/den; B gets the opposite
-            pc.force += (par.mu*pc.fN/den)*dvt;
+            // Friction on A opposes A's slip; B gets the opposite
+            pc.force += f;
         }
     }
     return pc;

@@ -49,6 +49,7 @@ Usage
 #define fiberCore_PairContact_H
 
 #include "contact/ExcludedVolume.H"
+#include "contact/FrictionLaw.H"
 #include "chain/SegmentLoads.H"
 #include "neighbour/NeighbourPair.H"
 
@@ -67,6 +68,33 @@ struct ContactParameters
 
     //- Friction regularisation velocity [m/s] (> 0)
     double epsV = 0.0;
+
+    //- A friction law (not owned); null: regularised Coulomb with mu,
+    //  epsV (mu = 0: no friction)
+    const FrictionLaw* friction = nullptr;
+
+    //- Contacts carry friction
+    bool hasFriction() const
+    {
+        return friction || mu > 0.0;
+    }
+
+    //- The friction force f for the normal force fN and the relative
+    //  velocity dv at a contact of unit normal n (its tangential part is
+    //  the slip); false: no force
+    bool frictionForce
+    (
+        const double fN,
+        const Vector3& n,
+        const Vector3& dv,
+        Vector3& f
+    ) const
+    {
+        const Vector3 dvt = dv - dv.dot(n)*n;
+        return friction
+            ? friction->force(fN, dvt, f)
+            : regularisedCoulomb(mu, epsV, fN, dvt, f);
+    }
 
     //- The documented defaults (see ExcludedVolume::defaults)
     static ContactParameters defaults(double eta, double gdotRef, double l);

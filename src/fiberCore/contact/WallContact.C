@@ -36,14 +36,13 @@ fiberCore::PairContact fiberCore::wallPlaneContact
     pc.fN = par.ev.force(h);
     pc.force = pc.fN*wall.normal;
 
-    if (par.mu > 0.0)
+    if (par.hasFriction())
     {
         const Vector3 dv = vA + wA.cross(pc.point - A.x0);
-        const Vector3 dvt = dv - dv.dot(pc.n)*pc.n;
-        const double den = std::sqrt(dvt.squaredNorm() + par.epsV*par.epsV);
-        if (den > 0.0)
+        Vector3 f;
+        if (par.frictionForce(pc.fN, pc.n, dv, f))
         {
-            pc.force -= (par.mu*pc.fN/den)*dvt;
+            pc.force -= f;
         }
     }
     return pc;

@@ -71,14 +71,13 @@ fiberCore::PairContact pointContact
     pc.point = q;
     pc.fN = par.ev.force(h);
     pc.force = pc.fN*n;
-    if (par.mu > 0.0)
+    if (par.hasFriction())
     {
         const Vector3 dv = vA + wA.cross(q - A.x0);
-        const Vector3 dvt = dv - dv.dot(n)*n;
-        const double den = std::sqrt(dvt.squaredNorm() + par.epsV*par.epsV);
-        if (den > 0.0)
+        Vector3 f;
+        if (par.frictionForce(pc.fN, n, dv, f))
         {
-            pc.force -= (par.mu*pc.fN/den)*dvt;
+            pc.force -= f;
         }
     }
     return pc;

@@ -5,6 +5,8 @@
 
 #include "integrate/FiberStepper.H"
 #include "integrate/Rotation.H"
+#include "bending/HingeLaw.H"
+#include "integrate/TimeIntegrator.H"
 #include <algorithm>
 #include <stdexcept>
 
@@ -20,7 +22,12 @@ FiberStepper::FiberStepper
 :
     hydro_(hydro),
     settings_(settings),
-    sys_(maxSegments, settings.solver)
+    sys_(maxSegments, settings.solver),
+    integrator_
+    (
+        settings.integrator
+      ? *settings.integrator : TimeIntegrator::builtIn(settings.scheme)
+    )
 {
     sys_.residualTol = settings.residualTol;
     reserve(maxSegments);
@@ -30,10 +37,14 @@ FiberStepper::FiberStepper
 void FiberStepper::reserve(int N)
 {
     sys_.reserve(N);
-    if (int(va_.size()) < N)
+    if (int(fF_.size()) < N)
     {
-        va_.resize(N); wa_.resize(N); vb_.resize(N); wb_.resize(N);
-        fF_.resize(N); fT_.resize(N);
+        scratch_.va.resize(N);
+        scratch_.wa.resize(N);
+        scratch_.vb.resize(N);
+        scratch_.wb.resize(N);
+        fF_.resize(N);
+        fT_.resize(N);
     }
 }
 
@@ -122,13 +133,16 @@ SolveStatus FiberStepper::solveAssembled
     // Hinge springs
     if (settings_.bending.active)
     {
-        const double EI = mat.E*mat.areaMoment();
+        const HingeLaw& law = settings_.bending.law
+            ? *settings_.bending.law : LinearHinge::instance();
         for (int i = 1; i < N; ++i)
         {
             const Vector3& pm = fibers.p[k0 + i - 1];
             const Vector3& pi = fibers.p[k0 + i];
-            const double kh = EI/(0.5*(fibers.l[k0 + i - 1] + fibers.l[k0 + i]))
-                *thetaOverSin(pm, pi, nullptr);
+            const double kh = law.stiffness
+            (
+                mat, fibers.l[k0 + i - 1], fibers.l[k0 + i], pm, pi
+            );
             if (parts.bending)
             {
                 sys_.M[i] = kh*pi.cross(pm);
@@ -214,96 +228,22 @@ SolveStatus FiberStepper::stepFiber
         throw std::invalid_argument("FiberStepper::step: SegmentLoads not "
             "sized for all segments (call reset(nSegments()))");
     }
-    const TimeScheme scheme = settings_.scheme;
-    const bool multistep = scheme != TimeScheme::euler;
-    const bool implicit = settings_.bending.active && settings_.bending.implicit;
+    reserve(fibers.nSegments(f));
+    return integrator_.advance(*this, fibers, f, flow, t, dt, loads);
+}
 
+
+void FiberStepper::move(FiberSet& fibers, int f, double dt)
+{
     const int N = fibers.nSegments(f);
     const int k0 = fibers.segBegin(f);
-    const bool hist = multistep && fibers.hasHistory[f];
-    reserve(N);
-    Vector3* v = &fibers.v[k0];
-    Vector3* w = &fibers.w[k0];
-    Vector3* vh = &fibers.vHist[k0];
-    Vector3* wh = &fibers.wHist[k0];
-
-    // r_eff = beta0 r^n + beta1 r^{n-1}; without history: Euler
-    const double beta0 = hist ? 1.5 : 1.0;
-    const double beta1 = hist ? -0.5 : 0.0;
-
-    Parts parts;
-    SolveStatus st;
-    double maxRes = 0;
-    if (!implicit || scheme == TimeScheme::euler)
-    {
-        // One solve with everything in: Euler (explicit or implicit
-        // bending) or AB2 with explicit bending (history: full rate)
-        parts.dtImplicit = implicit ? dt : 0;
-        st = solveRates(fibers, f, flow, t, loads, parts, va_.data(),
-            wa_.data());
-        maxRes = st.constraintResidual;
-        if (!st.ok())
-        {
-            return st;
-        }
-        for (int i = 0; i < N; ++i)
-        {
-            v[i] = beta0*va_[i] + beta1*vh[i];
-            w[i] = beta0*wa_[i] + beta1*wh[i];
-        }
-    }
-    else
-    {
-        // IMEX: AB2 on flow + loads, backward Euler on bending, one more
-        // solve with the same resistance matrix
-        parts.bending = false;
-        st = solveRates(fibers, f, flow, t, loads, parts, va_.data(),
-            wa_.data());
-        maxRes = st.constraintResidual;
-        if (!st.ok())
-        {
-            return st;
-        }
-        for (int i = 0; i < N; ++i)
-        {
-            vb_[i] = beta0*va_[i] + beta1*vh[i];
-            wb_[i] = beta0*wa_[i] + beta1*wh[i];
-        }
-        Parts pb;
-        pb.flow = false;
-        pb.dtImplicit = dt;
-        pb.wExtrapolated = wb_.data();
-        // (A - dt J) dr = b_bend + dt J r_x
-        st = solveAssembled(fibers, f, nullptr, pb, v, w);
-        maxRes = std::max(maxRes, st.constraintResidual);
-        if (!st.ok())
-        {
-            st.constraintResidual = maxRes;
-            return st;
-        }
-        for (int i = 0; i < N; ++i)
-        {
-            v[i] += vb_[i];
-            w[i] += wb_[i];
-        }
-    }
-    st.constraintResidual = maxRes;
-    if (multistep)
-    {
-        std::copy(va_.begin(), va_.begin() + N, vh);
-        std::copy(wa_.begin(), wa_.begin() + N, wh);
-        fibers.hasHistory[f] = 1;
-    }
-
-    // Advance: rotate directions, move the first hinge, rebuild
     const int h0 = fibers.hingeBegin(f);
-    fibers.x[h0] += dt*v[0];
+    fibers.x[h0] += dt*fibers.v[k0];
     for (int i = 0; i < N; ++i)
     {
-        fibers.p[k0 + i] = rotate(fibers.p[k0 + i], dt*w[i]);
+        fibers.p[k0 + i] = rotate(fibers.p[k0 + i], dt*fibers.w[k0 + i]);
     }
     fibers.rebuildHinges(f);
-    return st;
 }
 
 } // End namespace fiberCore

@@ -69,11 +69,16 @@ enum class TimeScheme
     adamsBashforth2
 };
 
+class TimeIntegrator;
+
 //- Everything the stepper needs besides the hydrodynamic model
 struct StepperSettings
 {
-    //- Scheme for the rates
+    //- Scheme for the rates (its built-in TimeIntegrator)
     TimeScheme scheme = TimeScheme::adamsBashforth2;
+
+    //- The time integrator (not owned); null: the built-in one of scheme
+    const TimeIntegrator* integrator = nullptr;
 
     //- Hinge springs on/off, explicit/implicit
     HingeBending bending;
@@ -159,6 +164,34 @@ public:
         const SegmentLoads* loads = nullptr
     );
 
+    //- Right-hand side (parts) and solve, on the fiber that the last
+    //  solveRates assembled (a second solve with the same resistances)
+    SolveStatus solveAssembled
+    (
+        const FiberSet& fibers,
+        int f,
+        const SegmentLoads* loads,
+        const Parts& parts,
+        Vector3* v,
+        Vector3* w
+    );
+
+    //- Rates workspace of the time integrators, sized for the fiber of
+    //  the current step
+    struct Scratch
+    {
+        std::vector<Vector3> va, wa, vb, wb;
+    };
+
+    Scratch& scratch()
+    {
+        return scratch_;
+    }
+
+    //- Move fiber f by dt at its rates v, w: rotate the directions, move
+    //  the first hinge, rebuild the others
+    static void move(FiberSet& fibers, int f, double dt);
+
     //- Fiber of the last failure (-1: none)
     int failedFiber() const
     {
@@ -189,7 +222,8 @@ private:
     SampleLayout layout_;
     std::vector<Vector3> points_;
     std::vector<FlowSample> samples_;
-    std::vector<Vector3> va_, wa_, vb_, wb_;
+    Scratch scratch_;
+    const TimeIntegrator& integrator_;
 
     //- Flow part of the resistance of the assembled fiber
     std::vector<Vector3> fF_, fT_;
@@ -201,9 +235,6 @@ private:
     void assemble(const FiberSet& fibers, int f, const FlowField& flow,
         double t);
 
-    //- Right-hand side (parts) and solve, on the assembled fiber
-    SolveStatus solveAssembled(const FiberSet& fibers, int f,
-        const SegmentLoads* loads, const Parts& parts, Vector3* v, Vector3* w);
 };
 
 } // End namespace fiberCore

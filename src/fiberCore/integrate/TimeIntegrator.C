@@ -1,0 +1,174 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "integrate/TimeIntegrator.H"
+#include <algorithm>
+
+namespace fiberCore
+{
+
+const TimeIntegrator& TimeIntegrator::builtIn(const TimeScheme scheme)
+{
+    static const EulerIntegrator euler;
+    static const AdamsBashforth2Integrator ab2;
+    if (scheme == TimeScheme::euler)
+    {
+        return euler;
+    }
+    return ab2;
+}
+
+
+SolveStatus TimeIntegrator::oneSolve
+(
+    FiberStepper& stepper,
+    FiberSet& fibers,
+    int f,
+    const FlowField& flow,
+    double t,
+    double dt,
+    const SegmentLoads* loads,
+    double beta0,
+    double beta1
+)
+{
+    const HingeBending& bending = stepper.settings().bending;
+    FiberStepper::Scratch& sc = stepper.scratch();
+    const int N = fibers.nSegments(f);
+    const int k0 = fibers.segBegin(f);
+
+    FiberStepper::Parts parts;
+    parts.dtImplicit = bending.active && bending.implicit ? dt : 0;
+    const SolveStatus st = stepper.solveRates(fibers, f, flow, t, loads,
+        parts, sc.va.data(), sc.wa.data());
+    if (!st.ok())
+    {
+        return st;
+    }
+    for (int i = 0; i < N; ++i)
+    {
+        fibers.v[k0 + i] = beta0*sc.va[i] + beta1*fibers.vHist[k0 + i];
+        fibers.w[k0 + i] = beta0*sc.wa[i] + beta1*fibers.wHist[k0 + i];
+    }
+    return st;
+}
+
+
+SolveStatus EulerIntegrator::advance
+(
+    FiberStepper& stepper,
+    FiberSet& fibers,
+    int f,
+    const FlowField& flow,
+    double t,
+    double dt,
+    const SegmentLoads* loads
+) const
+{
+    const SolveStatus st =
+        oneSolve(stepper, fibers, f, flow, t, dt, loads, 1.0, 0.0);
+    if (st.ok())
+    {
+        FiberStepper::move(fibers, f, dt);
+    }
+    return st;
+}
+
+
+SolveStatus AdamsBashforth2Integrator::imex
+(
+    FiberStepper& stepper,
+    FiberSet& fibers,
+    int f,
+    const FlowField& flow,
+    double t,
+    double dt,
+    const SegmentLoads* loads,
+    double beta0,
+    double beta1
+)
+{
+    FiberStepper::Scratch& sc = stepper.scratch();
+    const int N = fibers.nSegments(f);
+    const int k0 = fibers.segBegin(f);
+    Vector3* v = &fibers.v[k0];
+    Vector3* w = &fibers.w[k0];
+
+    // AB2 on flow + loads
+    FiberStepper::Parts parts;
+    parts.bending = false;
+    SolveStatus st = stepper.solveRates(fibers, f, flow, t, loads, parts,
+        sc.va.data(), sc.wa.data());
+    const double maxRes = st.constraintResidual;
+    if (!st.ok())
+    {
+        return st;
+    }
+    for (int i = 0; i < N; ++i)
+    {
+        sc.vb[i] = beta0*sc.va[i] + beta1*fibers.vHist[k0 + i];
+        sc.wb[i] = beta0*sc.wa[i] + beta1*fibers.wHist[k0 + i];
+    }
+
+    // Backward Euler on bending, the same resistance matrix:
+    // (A - dt J) dr = b_bend + dt J r_x
+    FiberStepper::Parts pb;
+    pb.flow = false;
+    pb.dtImplicit = dt;
+    pb.wExtrapolated = sc.wb.data();
+    st = stepper.solveAssembled(fibers, f, nullptr, pb, v, w);
+    st.constraintResidual = std::max(maxRes, st.constraintResidual);
+    if (!st.ok())
+    {
+        return st;
+    }
+    for (int i = 0; i < N; ++i)
+    {
+        v[i] += sc.vb[i];
+        w[i] += sc.wb[i];
+    }
+    return st;
+}
+
+
+SolveStatus AdamsBashforth2Integrator::advance
+(
+    FiberStepper& stepper,
+    FiberSet& fibers,
+    int f,
+    const FlowField& flow,
+    double t,
+    double dt,
+    const SegmentLoads* loads
+) const
+{
+    const HingeBending& bending = stepper.settings().bending;
+    const int N = fibers.nSegments(f);
+    const int k0 = fibers.segBegin(f);
+
+    // r_eff = beta0 r^n + beta1 r^{n-1}; without history: Euler
+    const bool hist = fibers.hasHistory[f];
+    const double beta0 = hist ? 1.5 : 1.0;
+    const double beta1 = hist ? -0.5 : 0.0;
+
+    const SolveStatus st = bending.active && bending.implicit
+        ? imex(stepper, fibers, f, flow, t, dt, loads, beta0, beta1)
+        : oneSolve(stepper, fibers, f, flow, t, dt, loads, beta0, beta1);
+    if (!st.ok())
+    {
+        return st;
+    }
+
+    // The history: this step's full rate (the AB2 part of the IMEX step)
+    const FiberStepper::Scratch& sc = stepper.scratch();
+    std::copy(sc.va.begin(), sc.va.begin() + N, &fibers.vHist[k0]);
+    std::copy(sc.wa.begin(), sc.wa.begin() + N, &fibers.wHist[k0]);
+    fibers.hasHistory[f] = 1;
+
+    FiberStepper::move(fibers, f, dt);
+    return st;
+}
+
+} // End namespace fiberCore
