@@ -92,32 +92,24 @@ void Foam::fiberSegment::readFields(Cloud<fiberSegment>& c)
 
     particle::readFields(c);
 
-    IOField<label> fiberId(c.fieldIOobject("fiberId", IOobject::MUST_READ), valid);
-    c.checkFieldIOobject(c, fiberId);
-
-    IOField<label> segmentIndex
-    (
-        c.fieldIOobject("segmentIndex", IOobject::MUST_READ),
-        valid
-    );
-    c.checkFieldIOobject(c, segmentIndex);
-
-    IOField<vector> direction
-    (
-        c.fieldIOobject("direction", IOobject::MUST_READ),
-        valid
-    );
-    c.checkFieldIOobject(c, direction);
-
-    IOField<scalar> length(c.fieldIOobject("length", IOobject::MUST_READ), valid);
-    c.checkFieldIOobject(c, length);
-
-    IOField<scalar> diameter
-    (
-        c.fieldIOobject("diameter", IOobject::MUST_READ),
-        valid
-    );
-    c.checkFieldIOobject(c, diameter);
+    // Required: a missing or short field stops with OpenFOAM's message
+    auto required = [&c, valid](const word& name, auto& field)
+    {
+        using fieldType = typename std::decay<decltype(field)>::type;
+        fieldType f(c.fieldIOobject(name, IOobject::MUST_READ), valid);
+        c.checkFieldIOobject(c, f);
+        field.transfer(f);
+    };
+    IOField<label> fiberId(c.fieldIOobject("fiberId", IOobject::NO_READ), 0);
+    IOField<label> segmentIndex(c.fieldIOobject("segmentIndex", IOobject::NO_READ), 0);
+    IOField<vector> direction(c.fieldIOobject("direction", IOobject::NO_READ), 0);
+    IOField<scalar> length(c.fieldIOobject("length", IOobject::NO_READ), 0);
+    IOField<scalar> diameter(c.fieldIOobject("diameter", IOobject::NO_READ), 0);
+    required("fiberId", fiberId);
+    required("segmentIndex", segmentIndex);
+    required("direction", direction);
+    required("length", length);
+    required("diameter", diameter);
 
     // Optional (absent in fiberSeed's output): status, hinge angle, the
     // rates and the AB2 history, the split family

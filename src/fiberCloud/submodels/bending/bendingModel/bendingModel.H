@@ -42,6 +42,7 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
 #include "bending/HingeBending.H"
+#include "bending/HingeLaw.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -99,12 +100,16 @@ public:
         //- Linearise the hinge moments into the chain solve
         virtual bool implicit() const = 0;
 
+        //- The hinge spring the core stepper calls (null: no bending)
+        virtual const fiberCore::HingeLaw* law() const = 0;
+
         //- The settings handed to the core stepper
         fiberCore::HingeBending settings() const
         {
             fiberCore::HingeBending b;
             b.active = active();
             b.implicit = active() && implicit();
+            b.law = law();
             return b;
         }
 };

@@ -74,6 +74,12 @@ public:
     {
         return implicit_;
     }
+
+    //- k_h = (E I/l_h) theta/sin theta (the core's LinearHinge)
+    const fiberCore::HingeLaw* law() const override
+    {
+        return &fiberCore::LinearHinge::instance();
+    }
 };
 
 

@@ -36,6 +36,7 @@ SourceFiles
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include "state/FiberSet.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -91,8 +92,15 @@ public:
             return true;
         }
 
-        //- Steps between checks
-        virtual label period() const = 0;
+        //- Cut the fibers that fail on this step (counted from the start
+        //  of the simulation: a restart keeps the phase). The pieces of a
+        //  cut fiber take new ids from fibers.nextId (FiberSet::splitFiber).
+        //  Returns the number of cuts
+        virtual label breakFibers
+        (
+            fiberCore::FiberSet& fibers,
+            const label step
+        ) const = 0;
 };
 
 

@@ -24,9 +24,15 @@ namespace breakageModels
 Foam::breakageModels::criticalAngle::criticalAngle(const dictionary& dict)
 :
     breakageModel(dict, typeName),
-    period_(coeffs_.getCheckOrDefault<label>("breakagePeriod", 1, labelMinMax::ge(1)))
+    breakage_
+    (
+        coeffs_.getCheckOrDefault<label>
+        (
+            "breakagePeriod", 1, labelMinMax::ge(1)
+        )
+    )
 {
-    Info<< "    criticalAngle: breakagePeriod " << period_ << endl;
+    Info<< "    criticalAngle: breakagePeriod " << breakage_.period() << endl;
 }
 
 

@@ -36,6 +36,7 @@ SourceFiles
 #define breakageModels_criticalAngle_H
 
 #include "breakageModel.H"
+#include "breakage/HingeBreakage.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -52,8 +53,9 @@ class criticalAngle
 :
     public breakageModel
 {
-    //- Steps between checks
-    const label period_;
+    //- The core's hinge check, on steps that are multiples of
+    //  breakagePeriod
+    const fiberCore::HingeBreakage breakage_;
 
 
 public:
@@ -65,9 +67,13 @@ public:
     //- Construct from the "breakage" dictionary
     explicit criticalAngle(const dictionary& dict);
 
-    label period() const override
+    label breakFibers
+    (
+        fiberCore::FiberSet& fibers,
+        const label step
+    ) const override
     {
-        return period_;
+        return breakage_.check(fibers, step);
     }
 };
 

@@ -53,9 +53,9 @@ public:
         return false;
     }
 
-    label period() const override
+    label breakFibers(fiberCore::FiberSet&, const label) const override
     {
-        return 1;
+        return 0;
     }
 };
 

@@ -6,13 +6,15 @@ Class
     Foam::contactModel
 
 Description
-    Run-time selection of the fiber-fiber contact law (MODEL.md "Contacts").
-    The forces are computed by the core (fiberCore::addContactLoads over a
-    fiberCore::VerletList of all segments) into the SegmentLoads the
-    stepper adds to each segment's balance; a model here gives the
-    excluded-volume law, the Verlet skin and the same-fiber exclusion.
-    The wall and friction models act through the contact law: both need an
-    active contact model. "none" has active() == false: no contact search.
+    Run-time selection of the fiber-fiber contact law (docs/model.md
+    "Contacts"). The cloud's contact manager (fiberContactManager) keeps a
+    fiberCore::VerletList of all segments and asks the model for the loads
+    of the listed pairs (addLoads) into the SegmentLoads the stepper adds
+    to each segment's balance; the model owns its contact parameters
+    (start), the Verlet skin and the same-fiber exclusion. Friction is the
+    friction model's law, which start() hands to the parameters; the wall
+    model uses the same parameters: friction and walls need an active
+    contact model. "none" has active() == false: no contact search.
 
 Usage
     \verbatim
@@ -37,11 +39,14 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
 #include "contact/PairContact.H"
+#include "neighbour/NeighbourPair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
+
+class frictionModel;
 
 /*---------------------------------------------------------------------------*\
                         Class contactModel Declaration
@@ -53,6 +58,9 @@ protected:
 
     //- The \<type\>Coeffs sub-dictionary (empty if absent)
     const dictionary coeffs_;
+
+    //- The contact law of the run (start)
+    fiberCore::ContactParameters par_;
 
 
 public:
@@ -92,11 +100,27 @@ public:
             return true;
         }
 
-        //- The contact law for segments of reference length lRef [m]
-        //  (the core's ContactParameters::defaults where not given)
-        virtual fiberCore::ContactParameters parameters
+        //- Set the contact law for segments of reference length lRef [m]
+        //  (the core's ContactParameters::defaults where not given), with
+        //  the friction law of the run (started here)
+        virtual void start(const scalar lRef, frictionModel& friction) = 0;
+
+        //- The contact law (after start)
+        const fiberCore::ContactParameters& parameters() const
+        {
+            return par_;
+        }
+
+        //- Add the contact loads of the listed pairs of segments (v, w:
+        //  the rates of the last solve, empty: at rest) to loads; returns
+        //  the number of active contacts
+        virtual label addLoads
         (
-            const scalar lRef
+            const std::vector<fiberCore::Segment>& segments,
+            const std::vector<fiberCore::Vector3>& v,
+            const std::vector<fiberCore::Vector3>& w,
+            const std::vector<fiberCore::NeighbourPair>& pairs,
+            fiberCore::SegmentLoads& loads
         ) const = 0;
 
         //- Reference shear rate of the case [1/s] (never the local one)

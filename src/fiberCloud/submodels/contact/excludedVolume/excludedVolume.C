@@ -6,6 +6,7 @@
 #include "excludedVolume.H"
 #include "addToRunTimeSelectionTable.H"
 #include "MinMax.H"
+#include "frictionModel.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -59,18 +60,35 @@ Foam::contactModels::excludedVolume::excludedVolume(const dictionary& dict, cons
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-fiberCore::ContactParameters
-Foam::contactModels::excludedVolume::parameters(const scalar lRef) const
+void Foam::contactModels::excludedVolume::start
+(
+    const scalar lRef,
+    frictionModel& friction
+)
 {
-    fiberCore::ContactParameters par =
-        fiberCore::ContactParameters::defaults(rho_*nu_, shearRateRef_, lRef);
+    par_ = fiberCore::ContactParameters::defaults(rho_*nu_, shearRateRef_, lRef);
     if (Aev_ > 0)
     {
-        par.ev.Aev = Aev_;
+        par_.ev.Aev = Aev_;
     }
-    par.ev.Bev = Bev_;
-    par.ev.hCut = hCut_;
-    return par;
+    par_.ev.Bev = Bev_;
+    par_.ev.hCut = hCut_;
+    friction.start(shearRateRef_, lRef);
+    par_.friction = friction.active() ? &friction : nullptr;
 }
+
+
+Foam::label Foam::contactModels::excludedVolume::addLoads
+(
+    const std::vector<fiberCore::Segment>& segments,
+    const std::vector<fiberCore::Vector3>& v,
+    const std::vector<fiberCore::Vector3>& w,
+    const std::vector<fiberCore::NeighbourPair>& pairs,
+    fiberCore::SegmentLoads& loads
+) const
+{
+    return fiberCore::addContactLoads(segments, v, w, pairs, par_, loads);
+}
+
 
 // ************************************************************************* //

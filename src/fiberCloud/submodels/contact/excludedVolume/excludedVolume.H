@@ -97,9 +97,16 @@ public:
     //- Construct from the "contact" dictionary
     excludedVolume(const dictionary& dict, const scalar rho);
 
-    fiberCore::ContactParameters parameters
+    void start(const scalar lRef, frictionModel& friction) override;
+
+    //- The core's excluded-volume loads with friction
+    label addLoads
     (
-        const scalar lRef
+        const std::vector<fiberCore::Segment>& segments,
+        const std::vector<fiberCore::Vector3>& v,
+        const std::vector<fiberCore::Vector3>& w,
+        const std::vector<fiberCore::NeighbourPair>& pairs,
+        fiberCore::SegmentLoads& loads
     ) const override;
 
     scalar shearRateRef() const override

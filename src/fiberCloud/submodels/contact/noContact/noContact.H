@@ -54,9 +54,19 @@ public:
         return false;
     }
 
-    fiberCore::ContactParameters parameters(const scalar) const override
+    void start(const scalar, frictionModel&) override
+    {}
+
+    label addLoads
+    (
+        const std::vector<fiberCore::Segment>&,
+        const std::vector<fiberCore::Vector3>&,
+        const std::vector<fiberCore::Vector3>&,
+        const std::vector<fiberCore::NeighbourPair>&,
+        fiberCore::SegmentLoads&
+    ) const override
     {
-        return fiberCore::ContactParameters();
+        return 0;
     }
 
     scalar shearRateRef() const override

@@ -60,6 +60,9 @@ class coulomb
     const scalar mu_;
     const scalar epsV_;
 
+    //- The regularisation velocity in use [m/s] (start)
+    scalar epsVUsed_;
+
 
 public:
 
@@ -70,15 +73,19 @@ public:
     //- Construct from the "friction" dictionary
     explicit coulomb(const dictionary& dict);
 
-    void set
+    //- epsV default: 0.1 shearRateRef lRef
+    void start(const scalar shearRateRef, const scalar lRef) override;
+
+    //- f = mu fN dvt/sqrt(|dvt|^2 + epsV^2) (mu = 0: none)
+    bool force
     (
-        fiberCore::ContactParameters& par,
-        const scalar shearRateRef,
-        const scalar lRef
+        double fN,
+        const fiberCore::Vector3& dvt,
+        fiberCore::Vector3& f
     ) const override
     {
-        par.mu = mu_;
-        par.epsV = epsV_ > 0 ? epsV_ : 0.1*shearRateRef*lRef;
+        return mu_ > 0
+            && fiberCore::regularisedCoulomb(mu_, epsVUsed_, fN, dvt, f);
     }
 };
 

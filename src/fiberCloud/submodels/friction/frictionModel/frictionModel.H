@@ -34,7 +34,7 @@ SourceFiles
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
-#include "contact/PairContact.H"
+#include "contact/FrictionLaw.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -46,6 +46,8 @@ namespace Foam
 \*---------------------------------------------------------------------------*/
 
 class frictionModel
+:
+    public fiberCore::FrictionLaw
 {
 protected:
 
@@ -90,14 +92,13 @@ public:
             return true;
         }
 
-        //- Set mu and epsV of the contact parameters; shearRateRef [1/s]
-        //  and lRef [m] are the contact model's reference scales
-        virtual void set
-        (
-            fiberCore::ContactParameters& par,
-            const scalar shearRateRef,
-            const scalar lRef
-        ) const = 0;
+        //- Take the contact model's reference scales, shear rate [1/s]
+        //  and segment length [m] (the contact model calls it when it
+        //  starts, before any force())
+        virtual void start(const scalar shearRateRef, const scalar lRef) = 0;
+
+        // The law itself, fiberCore::FrictionLaw::force(fN, dvt, f): the
+        // pair and wall contacts call it for every contact
 };
 
 

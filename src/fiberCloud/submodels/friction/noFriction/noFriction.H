@@ -53,14 +53,17 @@ public:
         return false;
     }
 
-    void set
+    void start(const scalar, const scalar) override
+    {}
+
+    bool force
     (
-        fiberCore::ContactParameters& par,
-        const scalar,
-        const scalar
+        double,
+        const fiberCore::Vector3&,
+        fiberCore::Vector3&
     ) const override
     {
-        par.mu = 0;
+        return false;
     }
 };
 

@@ -49,6 +49,10 @@ class adamsBashforth2
 :
     public integratorModel
 {
+    //- The core's scheme
+    const fiberCore::AdamsBashforth2Integrator scheme_;
+
+
 public:
 
     //- Runtime type information
@@ -59,9 +63,9 @@ public:
     explicit adamsBashforth2(const dictionary& dict);
 
 
-    fiberCore::TimeScheme scheme() const override
+    const fiberCore::TimeIntegrator& core() const override
     {
-        return fiberCore::TimeScheme::adamsBashforth2;
+        return scheme_;
     }
 };
 

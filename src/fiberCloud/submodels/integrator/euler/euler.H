@@ -46,6 +46,10 @@ class euler
 :
     public integratorModel
 {
+    //- The core's scheme
+    const fiberCore::EulerIntegrator scheme_;
+
+
 public:
 
     //- Runtime type information
@@ -56,9 +60,9 @@ public:
     explicit euler(const dictionary& dict);
 
 
-    fiberCore::TimeScheme scheme() const override
+    const fiberCore::TimeIntegrator& core() const override
     {
-        return fiberCore::TimeScheme::euler;
+        return scheme_;
     }
 };
 

@@ -25,22 +25,32 @@ Foam::integratorModel::integratorModel
 :
     coeffs_(dict.subOrEmptyDict(type + "Coeffs")),
     solver_(fiberCore::ChainSolver::block),
-    residualTol_
-    (
-        dict.getCheckOrDefault<scalar>
-        (
-            "residualTol", 1e-10, scalarMinMax::ge(0)
-        )
-    )
+    residualTol_(1e-10)
 {
-    const word solver(dict.getOrDefault<word>("solver", "block"));
+    // <model>Coeffs, or the form of earlier releases (directly in dict)
+    const auto from = [&](const word& key) -> const dictionary&
+    {
+        if (!coeffs_.found(key) && dict.found(key))
+        {
+            Info<< "        (integrator/" << key << ": write it in "
+                << type << "Coeffs; the old place is still read)" << endl;
+            return dict;
+        }
+        return coeffs_;
+    };
+    residualTol_ = from("residualTol").getCheckOrDefault<scalar>
+    (
+        "residualTol", 1e-10, scalarMinMax::ge(0)
+    );
+    const dictionary& sd = from("solver");
+    const word solver(sd.getOrDefault<word>("solver", "block"));
     if (solver == "banded")
     {
         solver_ = fiberCore::ChainSolver::banded;
     }
     else if (solver != "block")
     {
-        FatalIOErrorInFunction(dict)
+        FatalIOErrorInFunction(sd)
             << "Unknown chain solver " << solver << " for keyword solver"
             << nl << "Valid solvers: (block banded)" << nl
             << exit(FatalIOError);
@@ -58,7 +68,7 @@ fiberCore::StepperSettings Foam::integratorModel::settings
 ) const
 {
     fiberCore::StepperSettings s;
-    s.scheme = scheme();
+    s.integrator = &core();
     s.bending = bending;
     s.solver = solver_;
     s.residualTol = residualTol_;

@@ -6,18 +6,24 @@ Class
     Foam::integratorModel
 
 Description
-    Run-time selection of the time integration of the fiber rates (MODEL.md
-    "Time integration", fiberCore::FiberStepper): a model names the scheme;
-    the chain solver and its residual tolerance are common to all schemes
-    and read here. The time step is the case's deltaT.
+    Run-time selection of the time integration of the fiber rates
+    (docs/model.md "Time integration"): a model provides the core's
+    fiberCore::TimeIntegrator that the stepper calls for every fiber and
+    step. The chain solver and its residual tolerance are read here from
+    <model>Coeffs for every scheme (the form of earlier releases, the two
+    keywords directly in "integrator", is still read, with a note). The
+    time step is the case's deltaT.
 
 Usage
     \verbatim
     integrator
     {
         model       adamsBashforth2;    // euler | adamsBashforth2
-        solver      block;              // optional: block | banded
-        residualTol 1e-10;              // optional
+        adamsBashforth2Coeffs           // optional
+        {
+            solver      block;          // block | banded
+            residualTol 1e-10;
+        }
     }
     \endverbatim
 
@@ -40,7 +46,7 @@ SourceFiles
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
-#include "integrate/FiberStepper.H"
+#include "integrate/TimeIntegrator.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -95,8 +101,8 @@ public:
 
     // Member Functions
 
-        //- The core's time scheme
-        virtual fiberCore::TimeScheme scheme() const = 0;
+        //- The core's time integrator
+        virtual const fiberCore::TimeIntegrator& core() const = 0;
 
         //- Stepper settings with the given bending switches
         fiberCore::StepperSettings settings

@@ -31,13 +31,15 @@ Usage
     {
         case            "../flow";
         time            latestTime;
-        interpolation   cellCentreGradient;  // cellPoint | cellCentreGradient
+        interpolation   { model cellCentreGradient; }  // cellPoint | cellCentreGradient
     }
     \endverbatim
+    The form of earlier releases, interpolation cellCentreGradient;, is
+    still read.
 
     \table
         Property      | Description                      | Required | Default
-        interpolation | cellPoint or cellCentreGradient  | no       | cellPoint
+        interpolation/model | cellPoint or cellCentreGradient | no  | cellPoint
     \endtable
 
 SourceFiles
@@ -93,7 +95,8 @@ public:
         //- Construct from the provider's coefficients
         explicit interpolationModel(const dictionary& dict);
 
-        //- Select by the "interpolation" entry of dict (default cellPoint)
+        //- Select by the "interpolation" entry of dict: a dictionary with
+        //  "model", or a word (default cellPoint)
         static autoPtr<interpolationModel> New(const dictionary& dict);
 
 

@@ -12,8 +12,13 @@ Foam::autoPtr<Foam::interpolationModel> Foam::interpolationModel::New
     const dictionary& dict
 )
 {
-    // Optional: the cases written before the keyword existed use cellPoint
-    const word type(dict.getOrDefault<word>("interpolation", "cellPoint"));
+    // interpolation { model cellPoint; } like the other concerns, or the
+    // form of earlier releases, interpolation cellPoint; (both optional:
+    // the cases written before the keyword existed use cellPoint)
+    const bool isDict = dict.isDict("interpolation");
+    const dictionary& d = isDict ? dict.subDict("interpolation") : dict;
+    const word key(isDict ? "model" : "interpolation");
+    const word type(d.getOrDefault<word>(key, "cellPoint"));
 
     Info<< "        interpolation " << type << endl;
 
@@ -22,7 +27,7 @@ Foam::autoPtr<Foam::interpolationModel> Foam::interpolationModel::New
     {
         FatalIOErrorInLookup
         (
-            dict,
+            d,
             "interpolation",
             type,
             *dictionaryConstructorTablePtr_

@@ -62,6 +62,11 @@ public:
     {
         return false;
     }
+
+    const fiberCore::HingeLaw* law() const override
+    {
+        return nullptr;
+    }
 };
 
 

@@ -1,0 +1,240 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::fiberChainMap
+
+Description
+    The map between the cloud's particles (one fiberSegment per rigid
+    segment) and the core's chains (fiberCore::FiberSet).
+
+    gather: the segments are grouped by fiberId and ordered by
+    segmentIndex; a fiber's first hinge is x_0 = c_0 - (l_0/2) p_0, the
+    others are rebuilt from it (x_{i+1} = x_i + l_i p_i), so the chain is
+    consistent whatever roundoff the particle positions carry (a segment
+    parked on a boundary face, status >= statusOutlet, is skipped: the
+    first hinge then comes from the first segment at its centre). Across a
+    rotational cyclic, a particle beyond it holds its direction and rates
+    in its own cell's frame: they are mapped into the frame of the chain's
+    reference particle. Rates, AB2 history and the split family come from
+    the particle fields.
+
+    scatter: each particle is tracked to its segment's new centre
+    (particle::track through the internal faces; a segment that stops on a
+    boundary face short of its centre is relocated by an octree search,
+    mapped back into the mesh across a cyclic pair when it left through
+    one, see periodicShifts.H) and takes its new direction (rotated with
+    the map across a rotational cyclic). The chains stay unwrapped. A
+    centre outside the mesh parks the particle on the boundary face where
+    it stopped: statusOutlet beyond a "patch", statusBeyondWall beyond any
+    other boundary. A fiber whose segments are all beyond outlets is
+    removed. In a 2-D mesh (empty patches) the centres keep their
+    out-of-plane coordinate.
+
+    Fibers are stepped and tracked in the order of the cell of their
+    segment 0 (mesh data of neighbouring fibers stays in cache; no result
+    depends on it).
+
+SourceFiles
+    fiberChainMap.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberChainMap_H
+#define fiberChainMap_H
+
+#include "Cloud.H"
+#include "fvMesh.H"
+#include "fiberSegment.H"
+#include "periodicShifts.H"
+#include "state/FiberSet.H"
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class fiberChainMap Declaration
+\*---------------------------------------------------------------------------*/
+
+class fiberChainMap
+{
+    // Private data
+
+        const fvMesh& mesh_;
+
+        //- The fibers of the last gather (with their AB2 history)
+        fiberCore::FiberSet fibers_;
+
+        //- The particle of each segment of fibers_ (global segment order)
+        std::vector<fiberSegment*> segs_;
+
+        //- Per segment: split family (-1: none) and the index in it
+        std::vector<label> family_;
+        std::vector<label> familyIndex_;
+
+        //- The fibers by the cell of their segment 0 (empty after a split:
+        //  then in index order)
+        std::vector<int> order_;
+
+        //- Transforms of the mesh's periodic (cyclic) patch pairs
+        const List<periodicTransform> shifts_;
+
+        //- Some of them rotate
+        const bool rotational_;
+
+
+        // Workspace (kept between steps)
+
+            struct segmentRef
+            {
+                label fiberId;
+                label index;
+                fiberSegment* s;
+            };
+            std::vector<segmentRef> byFiber_;
+            std::vector<fiberSegment*> chain_;
+            std::vector<fiberCore::Vector3> dirs_;
+            std::vector<label> xform_;
+            std::vector<double> lengths_;
+            labelList cells_;
+
+
+    // Private Member Functions
+
+        //- Sort the particles by (fiberId, segmentIndex) into byFiber_
+        void sortSegments(Cloud<fiberSegment>& cloud);
+
+        //- Check chain_ (indices 0..n-1, one diameter) and fill dirs_,
+        //  lengths_
+        void readChain(const label fiberId, const word& cloudName);
+
+        //- The first segment of chain_ whose particle is at its centre
+        label referenceSegment() const;
+
+        //- The first hinge of chain_ from its segment ref
+        fiberCore::Vector3 firstHinge(const label ref) const;
+
+        //- Across a rotational cyclic: the transform of each segment of
+        //  chain_ into the frame of segment ref (xform_), dirs_ mapped
+        void unwrapRotational(const fiberCore::Vector3& x0, const label ref);
+
+        //- Add chain_ as a fiber, with the rates, history and family
+        void addChain
+        (
+            const fiberCore::Vector3& x0,
+            const fiberCore::FiberMaterial& m,
+            const label fiberId
+        );
+
+        //- Fill order_ by the cell of each fiber's segment 0
+        void orderByCell();
+
+        //- Write the fiber state of segment k (fiber f, index i) into its
+        //  particle
+        void writeSegment(const int f, const int i, const int k);
+
+        //- The particle stopped on a boundary face short of its centre c:
+        //  relocate it through a cyclic pair, or park it
+        void leaveThroughBoundary(fiberSegment& s, const point& c);
+
+
+public:
+
+    // Constructors
+
+        explicit fiberChainMap(const fvMesh& mesh);
+
+
+    // Member Functions
+
+        //- The first hinge x_0 of a chain of directions dirs and lengths
+        //  from the start hinge of its segment ref (the chain the cloud
+        //  steps: x_0 = x_ref - sum_{i<ref} l_i p_i, then x_{i+1} = x_i +
+        //  l_i p_i, FiberSet::addFiber)
+        static fiberCore::Vector3 firstHinge
+        (
+            const point& startHinge,
+            const std::vector<fiberCore::Vector3>& dirs,
+            const std::vector<double>& lengths,
+            const label ref
+        );
+
+        //- Group the particles into fibers (material E, sigmaU; the
+        //  diameter is the particles'); nextFiberId: the first unused id
+        void gather
+        (
+            Cloud<fiberSegment>& cloud,
+            const scalar E,
+            const scalar sigmaU,
+            const label nextFiberId
+        );
+
+        //- Move the particles to the fibers' segments; returns the number
+        //  of fibers removed at outlets (their particles deleted)
+        label scatter(Cloud<fiberSegment>& cloud);
+
+        //- The fibers
+        fiberCore::FiberSet& fibers()
+        {
+            return fibers_;
+        }
+
+        const fiberCore::FiberSet& fibers() const
+        {
+            return fibers_;
+        }
+
+        //- The step order of the fibers (an index, or f itself after a
+        //  split)
+        int fiberInOrder(const int o) const
+        {
+            return int(order_.size()) == fibers_.nFibers() ? order_[o] : o;
+        }
+
+        //- Forget the cell order (the fibers were renumbered by a split)
+        void forgetOrder()
+        {
+            order_.clear();
+        }
+
+        //- The cells of fiber f's segments
+        labelUList cells(const int f);
+
+        //- Per segment: split family and index in it
+        std::vector<label>& family()
+        {
+            return family_;
+        }
+
+        std::vector<label>& familyIndex()
+        {
+            return familyIndex_;
+        }
+
+        //- The periodic transforms, and whether some rotate
+        const List<periodicTransform>& shifts() const
+        {
+            return shifts_;
+        }
+
+        bool rotational() const
+        {
+            return rotational_;
+        }
+
+        //- Largest hinge angle of all fibers [rad]
+        scalar maxHingeAngle() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

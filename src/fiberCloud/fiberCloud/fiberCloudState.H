@@ -1,0 +1,154 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::fiberCloudState
+
+Description
+    The cloud's clock and the counters a restart needs, read from and
+    written to uniform/lagrangian/<cloud>/fiberCloudState: totalSteps,
+    nextFiberId, nBroken, nRemoved, lRef, and the clock time and deltaT
+    with 17 digits (and the clock as a hex float, for the eye).
+
+    The clock is the time the fibers are at, advanced by the case's deltaT
+    as Time::operator++ advances its value: after a restart runTime.value()
+    is the time name read back (timePrecision digits), while the clock is
+    the exact sum of the deltaTs of the uninterrupted run, so a restart
+    continues bit for bit. A clock that disagrees with the case's time by
+    more than the time name's rounding stops the run.
+
+SourceFiles
+    fiberCloudState.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberCloudState_H
+#define fiberCloudState_H
+
+#include "fvMesh.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class fiberCloudState Declaration
+\*---------------------------------------------------------------------------*/
+
+class fiberCloudState
+{
+    // Private data
+
+        const fvMesh& mesh_;
+
+        //- The cloud's name
+        const word cloudName_;
+
+        //- Steps since the start of the simulation (breakage phase)
+        label totalSteps_;
+
+        //- Next unused fiber id
+        label nextFiberId_;
+
+        //- Hinges broken and fibers removed at outlets so far
+        label nBroken_;
+        label nRemoved_;
+
+        //- Reference segment length of the contact defaults [m] (0: not
+        //  yet set)
+        scalar lRef_;
+
+        //- The clock [s] and the case's deltaT of the last step [s]
+        scalar time_;
+        scalar lastDeltaT_;
+
+        //- The clock and deltaT came from fiberCloudState
+        bool restored_;
+
+        //- evolve() calls in this run (the roundoff allowance of the clock)
+        label nEvolve_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct at the case's current time
+        fiberCloudState(const fvMesh& mesh, const word& cloudName);
+
+
+    // Member Functions
+
+        //- Read the state of the current time, if it has one
+        void read();
+
+        //- Write it to the current time (17 digits)
+        void write() const;
+
+        //- Stop if the clock and runTimeValue disagree beyond the rounding
+        //  of the time name (where: what was compared)
+        void checkClock(const scalar runTimeValue, const char* where) const;
+
+        //- The clock after a case step from t0 by dt, as Time::operator++
+        //  advances its value (reset to 0 next to 0)
+        void advance(const scalar t0, const scalar dt);
+
+
+        // Access
+
+            label& totalSteps()
+            {
+                return totalSteps_;
+            }
+
+            label& nextFiberId()
+            {
+                return nextFiberId_;
+            }
+
+            label& nBroken()
+            {
+                return nBroken_;
+            }
+
+            label& nRemoved()
+            {
+                return nRemoved_;
+            }
+
+            scalar& lRef()
+            {
+                return lRef_;
+            }
+
+            scalar time() const
+            {
+                return time_;
+            }
+
+            scalar lastDeltaT() const
+            {
+                return lastDeltaT_;
+            }
+
+            bool restored() const
+            {
+                return restored_;
+            }
+
+            label nEvolve() const
+            {
+                return nEvolve_;
+            }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,293 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "fiberContactManager.H"
+#include "contactModel.H"
+#include "frictionModel.H"
+#include "wallModel.H"
+#include "geometry/ClosestPoints.H"
+#include <map>
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::fiberContactManager::fiberContactManager
+(
+    const word& cloudName,
+    contactModel& contact,
+    frictionModel& friction,
+    wallModel& wall
+)
+:
+    cloudName_(cloudName),
+    contact_(contact),
+    friction_(friction),
+    wall_(wall),
+    nContacts_(0),
+    nWallContacts_(0)
+{}
+
+
+Foam::fiberContactManager::~fiberContactManager()
+{}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+fiberCore::PeriodicBox Foam::fiberContactManager::periodicBox
+(
+    const UList<periodicTransform>& shifts,
+    const bool rotational
+) const
+{
+    if (rotational)
+    {
+        // The neighbour search is periodic by translations only
+        FatalErrorInFunction
+            << "Cloud " << cloudName_ << ": contacts on a mesh with a"
+            << " rotational cyclic patch pair are not supported (pairs"
+            << " across it would not be found): switch the contact model off"
+            << exit(FatalError);
+    }
+    fiberCore::PeriodicBox box;
+    for (const periodicTransform& T : shifts)
+    {
+        const vector& s = T.s;
+        const direction k = findMax(cmptMag(s));
+        if (mag(s) - mag(s[k]) > 1e-9*mag(s))
+        {
+            FatalErrorInFunction
+                << "Cloud " << cloudName_ << ": contacts across the cyclic"
+                << " translation " << s << " (not along an axis) are not"
+                << " supported" << exit(FatalError);
+        }
+        box.periodic[k] = true;
+        box.length[k] = mag(s);
+    }
+    return box;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::fiberContactManager::start
+(
+    const fiberCore::FiberSet& all,
+    scalar& lRef,
+    const UList<periodicTransform>& shifts,
+    const bool rotational
+)
+{
+    if (!contact_.active() || all.nSegments() == 0)
+    {
+        // (an empty cloud never gains fibers: no neighbour list needed)
+        return;
+    }
+
+    scalar aMax = 0;
+    scalar lMax = 0;
+    scalar lMin = GREAT;
+    for (int f = 0; f < all.nFibers(); ++f)
+    {
+        aMax = max(aMax, 0.5*all.material[f].d);
+    }
+    for (const double l : all.l)
+    {
+        lMax = max(lMax, l);
+        lMin = min(lMin, l);
+    }
+    if (lRef <= 0)
+    {
+        lRef = lMax;
+    }
+    contact_.start(lRef, friction_);
+    const fiberCore::ContactParameters& par = contact_.parameters();
+    const scalar cutoff = par.ev.cutoffDistance(aMax, aMax, aMax);
+    const label nEx = contact_.nExcluded() > 0
+        ? contact_.nExcluded() : (lMin < cutoff ? 2 : 1);
+
+    const fiberCore::PeriodicBox box(periodicBox(shifts, rotational));
+    try
+    {
+        verlet_.reset
+        (
+            new fiberCore::VerletList(cutoff, contact_.skin(aMax), box, nEx)
+        );
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "Cloud " << cloudName_ << ": " << e.what() << exit(FatalError);
+    }
+    Info<< "fiberCloud " << cloudName_ << ": contact Aev " << par.ev.Aev
+        << " N, Bev " << par.ev.Bev << ", cutoff " << par.ev.hCut
+        << " (axis distance " << cutoff << " m), skin "
+        << contact_.skin(aMax) << " m, nExcluded " << nEx << ", lRef "
+        << lRef << " m; overlap at 10 Aev: "
+        << par.ev.overlapUnderLoad(10*par.ev.Aev, aMax) << " m" << nl
+        << endl;
+}
+
+
+void Foam::fiberContactManager::updateFamilies
+(
+    const fiberCore::FiberSet& all,
+    std::vector<label>& family,
+    std::vector<label>& familyIndex
+) const
+{
+    // The family ends when, for every cut hinge, the segments on either
+    // side are farther apart than the contact cut-off
+    std::map<label, std::vector<int>> members;
+    for (int f = 0; f < all.nFibers(); ++f)
+    {
+        const label fam = family[all.segBegin(f)];
+        if (fam >= 0)
+        {
+            members[fam].push_back(f);
+        }
+    }
+    const fiberCore::ExcludedVolume& ev = contact_.parameters().ev;
+    for (const auto& entry : members)
+    {
+        bool apart = true;
+        for (const int f : entry.second)
+        {
+            const int kLast = all.segBegin(f + 1) - 1;
+            for (const int g : entry.second)
+            {
+                const int kFirst = all.segBegin(g);
+                if (familyIndex[kFirst] != familyIndex[kLast] + 1)
+                {
+                    continue;
+                }
+                const fiberCore::ClosestPoints c = fiberCore::closestPoints
+                (
+                    all.segment(f, kLast), all.segment(g, kFirst)
+                );
+                const double a = 0.5*all.material[f].d;
+                if (c.G.norm() < ev.cutoffDistance(a, a, a))
+                {
+                    apart = false;
+                }
+            }
+        }
+        if (apart)
+        {
+            for (const int f : entry.second)
+            {
+                for (int k = all.segBegin(f); k < all.segBegin(f + 1); ++k)
+                {
+                    family[k] = -1;
+                    familyIndex[k] = k - all.segBegin(f);
+                }
+            }
+        }
+    }
+}
+
+
+void Foam::fiberContactManager::computeLoads
+(
+    const fiberCore::FiberSet& all,
+    const std::vector<label>& family,
+    const std::vector<label>& familyIndex
+)
+{
+    // A family is one fiber for the neighbour search
+    all.toSegments(segments_);
+    ids_.resize(all.nSegments());
+    for (int f = 0; f < all.nFibers(); ++f)
+    {
+        for (int k = all.segBegin(f); k < all.segBegin(f + 1); ++k)
+        {
+            ids_[k] = family[k] >= 0
+              ? fiberCore::SegmentId{int(family[k]), int(familyIndex[k])}
+              : fiberCore::SegmentId{int(all.id[f]), k - all.segBegin(f)};
+        }
+    }
+    try
+    {
+        verlet_->update(segments_, ids_);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "Cloud " << cloudName_ << ": " << e.what() << exit(FatalError);
+    }
+
+    loads_.reset(all.nSegments());
+    static const std::vector<fiberCore::Vector3> atRest;
+    const bool fr = friction_.active();
+    const std::vector<fiberCore::Vector3>& v = fr ? all.v : atRest;
+    const std::vector<fiberCore::Vector3>& w = fr ? all.w : atRest;
+    nContacts_ = contact_.addLoads(segments_, v, w, verlet_->pairs(), loads_);
+    nWallContacts_ = wall_.active()
+        ? wall_.contactLoads(segments_, v, w, contact_.parameters(), loads_)
+        : 0;
+}
+
+
+void Foam::fiberContactManager::beforeBreakage
+(
+    const fiberCore::FiberSet& all,
+    const std::vector<label>& family,
+    const std::vector<label>& familyIndex
+)
+{
+    joinFamily_ = family;
+    joinIndex_ = familyIndex;
+    for (int f = 0; f < all.nFibers(); ++f)
+    {
+        for (int k = all.segBegin(f); k < all.segBegin(f + 1); ++k)
+        {
+            if (joinFamily_[k] < 0)
+            {
+                joinFamily_[k] = all.id[f];
+                joinIndex_[k] = k - all.segBegin(f);
+            }
+        }
+    }
+}
+
+
+void Foam::fiberContactManager::joinFamilies
+(
+    const fiberCore::FiberSet& all,
+    const long firstNewId,
+    std::vector<label>& family,
+    std::vector<label>& familyIndex
+) const
+{
+    // A split keeps the global segment order: joinFamily_ still lines up
+    for (int f = 0; f < all.nFibers(); ++f)
+    {
+        if (all.id[f] >= firstNewId)
+        {
+            for (int k = all.segBegin(f); k < all.segBegin(f + 1); ++k)
+            {
+                family[k] = joinFamily_[k];
+                familyIndex[k] = joinIndex_[k];
+            }
+        }
+    }
+}
+
+
+void Foam::fiberContactManager::requestRebuild()
+{
+    if (verlet_)
+    {
+        verlet_->requestRebuild();
+    }
+}
+
+
+Foam::label Foam::fiberContactManager::nBuilds() const
+{
+    return verlet_ ? verlet_->nBuilds() : -1;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,192 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::fiberContactManager
+
+Description
+    The cloud's contacts: the neighbour list of all segments
+    (fiberCore::VerletList, periodic along the axis-aligned cyclic
+    translations), the split families, and the loads of one step: the
+    contact model's pair loads plus the wall model's, with the friction
+    law the contact model was started with.
+
+    Split families: the two new ends of a split touch at the old hinge.
+    Both pieces keep the pre-split fiber id as their "family" and their
+    segment index in it, and the neighbour search sees them as that one
+    fiber, so the pair across the cut stays excluded like the hinge
+    neighbours it was; the family ends once every cut pair is farther
+    apart than the contact cut-off (updateFamilies, before each step's
+    loads).
+
+    The neighbour list is rebuilt on the first step and on the step after
+    every write (requestRebuild), as a restart from that write does: both
+    then sum the contact forces in the same order (bit-for-bit restarts).
+
+SourceFiles
+    fiberContactManager.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberContactManager_H
+#define fiberContactManager_H
+
+#include "periodicShifts.H"
+#include "neighbour/VerletList.H"
+#include "chain/SegmentLoads.H"
+#include "state/FiberSet.H"
+#include <memory>
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class contactModel;
+class frictionModel;
+class wallModel;
+
+/*---------------------------------------------------------------------------*\
+                     Class fiberContactManager Declaration
+\*---------------------------------------------------------------------------*/
+
+class fiberContactManager
+{
+    // Private data
+
+        const word cloudName_;
+
+        contactModel& contact_;
+        frictionModel& friction_;
+        wallModel& wall_;
+
+        //- Neighbour list (null: contacts off, or an empty cloud)
+        std::unique_ptr<fiberCore::VerletList> verlet_;
+
+        //- Loads of the last step
+        fiberCore::SegmentLoads loads_;
+
+        //- Workspace: the segments and their neighbour-search ids
+        std::vector<fiberCore::Segment> segments_;
+        std::vector<fiberCore::SegmentId> ids_;
+
+        //- Fiber-pair and wall contacts of the last step
+        label nContacts_;
+        label nWallContacts_;
+
+        //- Per segment: the family it joins if its fiber is cut now
+        std::vector<label> joinFamily_;
+        std::vector<label> joinIndex_;
+
+
+    // Private Member Functions
+
+        //- The periodic box of the cyclic translations (axis-aligned only)
+        fiberCore::PeriodicBox periodicBox
+        (
+            const UList<periodicTransform>& shifts,
+            const bool rotational
+        ) const;
+
+
+public:
+
+    // Constructors
+
+        fiberContactManager
+        (
+            const word& cloudName,
+            contactModel& contact,
+            frictionModel& friction,
+            wallModel& wall
+        );
+
+        //- Destructor
+        ~fiberContactManager();
+
+
+    // Member Functions
+
+        //- Start the contact model and the neighbour list for these fibers
+        //  (lRef: the reference segment length, set here when 0)
+        void start
+        (
+            const fiberCore::FiberSet& fibers,
+            scalar& lRef,
+            const UList<periodicTransform>& shifts,
+            const bool rotational
+        );
+
+        //- Contacts are searched
+        bool active() const
+        {
+            return bool(verlet_);
+        }
+
+        //- End the split families whose cut ends have separated
+        void updateFamilies
+        (
+            const fiberCore::FiberSet& fibers,
+            std::vector<label>& family,
+            std::vector<label>& familyIndex
+        ) const;
+
+        //- The contact and wall loads of the current geometry
+        void computeLoads
+        (
+            const fiberCore::FiberSet& fibers,
+            const std::vector<label>& family,
+            const std::vector<label>& familyIndex
+        );
+
+        //- The loads for the stepper (null: contacts off)
+        const fiberCore::SegmentLoads* loads() const
+        {
+            return verlet_ ? &loads_ : nullptr;
+        }
+
+        //- Before a breakage check: the family each segment joins if cut
+        void beforeBreakage
+        (
+            const fiberCore::FiberSet& fibers,
+            const std::vector<label>& family,
+            const std::vector<label>& familyIndex
+        );
+
+        //- After the cuts: the pieces (fibers with ids >= firstNewId) join
+        //  their pre-split fiber's family
+        void joinFamilies
+        (
+            const fiberCore::FiberSet& fibers,
+            const long firstNewId,
+            std::vector<label>& family,
+            std::vector<label>& familyIndex
+        ) const;
+
+        //- Rebuild the neighbour list on the next step
+        void requestRebuild();
+
+        label nContacts() const
+        {
+            return nContacts_;
+        }
+
+        label nWallContacts() const
+        {
+            return nWallContacts_;
+        }
+
+        //- Neighbour-list builds so far (-1: no list)
+        label nBuilds() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
