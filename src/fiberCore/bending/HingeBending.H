@@ -6,8 +6,8 @@ Class
     fiberCore::HingeBending
 
 Description
-    Linear hinge springs (MODEL.md "Bending"): the moment segment i-1 exerts
-    on segment i through hinge i is
+    Linear hinge springs (docs/model.md "Bending"): the moment segment i-1
+    exerts on segment i through hinge i is
         M_i = (E I/l_h) (theta/sin theta) (p_i x p_{i-1}),
         l_h = (l_{i-1} + l_i)/2,  I = pi d^4/64,
     |M_i| = E I theta/l_h; theta/sin theta is evaluated from

@@ -6,8 +6,8 @@ Class
     fiberCore::HingeBreakage
 
 Description
-    Breakage at a hinge (MODEL.md "Breakage"): the surface bending stress
-    sigma = E d theta/(2 l_h) reaches sigmaU at
+    Breakage at a hinge (docs/model.md "Breakage"): the surface bending
+    stress sigma = E d theta/(2 l_h) reaches sigmaU at
         theta_crit = 2 sigmaU l_h/(E d),  l_h = (l_{i-1} + l_i)/2.
     Every breakagePeriod steps each hinge with theta > theta_crit is cut:
     the fiber splits there (FiberSet::splitFiber) into fibers with new

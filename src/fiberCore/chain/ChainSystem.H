@@ -7,9 +7,9 @@ Class
 
 Description
     Assembles and solves the force/torque balances and hinge constraints of
-    one chain of N segments (MODEL.md "Unknowns and balance equations") for
-    the start-hinge velocities v_i, angular velocities w_i and constraint
-    forces X_i (X_1 = X_{N+1} = 0), 9N - 3 unknowns:
+    one chain of N segments (docs/model.md "Unknowns and balance
+    equations") for the start-hinge velocities v_i, angular velocities w_i
+    and constraint forces X_i (X_1 = X_{N+1} = 0), 9N - 3 unknowns:
         force   fF_i + Fc_i - Rvv v_i - Rvw w_i + X_i - X_{i+1} = 0
         torque  fT_i + Tc_i + M_i - M_{i+1} - Rwv v_i - Rww w_i
                 - (l_i p_i) x X_{i+1} = 0

@@ -9,7 +9,7 @@ Description
     External loads on segments, indexed by global segment index: the sum of
     the contact (excluded-volume, friction, wall) forces F^c_ik on each
     segment and their moment about the segment's start hinge x_i,
-    sum_k r_ik x F^c_ik (MODEL.md "Unknowns and balance equations").
+    sum_k r_ik x F^c_ik (docs/model.md "Unknowns and balance equations").
     Contact models add into it; the chain solve reads it.
 
 \*---------------------------------------------------------------------------*/

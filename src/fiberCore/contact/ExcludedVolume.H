@@ -6,8 +6,8 @@ Class
     fiberCore::ExcludedVolume
 
 Description
-    The repulsive excluded-volume force magnitude (MODEL.md "Contacts"),
-    shifted to zero at the cut-off so that it has no jump:
+    The repulsive excluded-volume force magnitude (docs/model.md
+    "Contacts"), shifted to zero at the cut-off so that it has no jump:
 
         F(h) = A_ev [exp(-B_ev h) - exp(-B_ev hCut)]   for h < hCut
         F(h) = 0                                       for h >= hCut
@@ -18,7 +18,7 @@ Description
 
     Overlap under a load F (the steady state of a constant push F against
     the repulsion): delta = -a h = (a/B_ev) ln(F/A_ev + exp(-B_ev hCut)),
-    i.e. MODEL.md's (a/B_ev) ln(F/A_ev) corrected for the shift.
+    i.e. the unshifted law's (a/B_ev) ln(F/A_ev) corrected for the shift.
 
     Defaults (docs/core-contact.md derives them):
         A_ev = eta gdotRef l^2  (Schmid et al. scale; reference shear rate,

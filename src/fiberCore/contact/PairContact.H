@@ -6,8 +6,9 @@ Class
     fiberCore::PairContact
 
 Description
-    Contact of two capsules (MODEL.md "Contacts" and "Coulomb friction"):
-    excluded-volume force plus explicit, regularised Coulomb friction.
+    Contact of two capsules (docs/model.md "Contacts" and "Coulomb
+    friction"): excluded-volume force plus explicit, regularised Coulomb
+    friction.
 
     - n = G/|G| from A to B (G from closestPoints). At full overlap
       (|G| < 1e-12 a) n is pA x pB, or any normal of pA when parallel.

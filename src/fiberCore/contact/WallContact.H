@@ -6,7 +6,7 @@ Class
     fiberCore::WallPlane
 
 Description
-    Contact of capsules with fixed walls (MODEL.md "Contacts", walls):
+    Contact of capsules with fixed walls (docs/model.md "Walls"):
     - A wall face is a plane through point with unit normal pointing into
       the fluid. The closest axis point x (closestPointToPlane) has signed
       height d = (x - point).normal; the gap ratio is h = max(d, 0)/a - 1

@@ -6,8 +6,8 @@ Class
     fiberCore::WallMesh
 
 Description
-    Contact of capsules with a triangulated wall of any shape (MODEL.md
-    "Contacts", walls; docs/core-contact.md section 8): curved, non-convex,
+    Contact of capsules with a triangulated wall of any shape (docs/model.md
+    "Walls"; docs/core-contact.md section 8): curved, non-convex,
     with edges and corners. The same law as WallPlane: excluded-volume force
     F(h), h = d/a - 1 with d the axis-wall distance (0 when the axis is at
     or behind the wall: the finite full-contact push), explicit regularised

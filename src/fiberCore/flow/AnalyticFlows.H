@@ -7,9 +7,9 @@ Class
     PlanarExtensionFlow, SqueezeFlow, CarreauViscosity
 
 Description
-    Analytic flows u(x, t) = u0 + L(t) x (MODEL.md "Hydrodynamics"), with
-    Omega = curl(u)/2 (the axial vector of W = (L - L^T)/2) and gradU = L
-    filled in. The viscosity is either constant (eta) or Carreau
+    Analytic flows u(x, t) = u0 + L(t) x (docs/model.md "Hydrodynamics"),
+    with Omega = curl(u)/2 (the axial vector of W = (L - L^T)/2) and
+    gradU = L filled in. The viscosity is either constant (eta) or Carreau
     (BirdCarreau, exponent a = 2) from the local shear rate
     gdot = sqrt(2 D:D):
         eta = etaInf + (eta0 - etaInf) [1 + (k gdot)^2]^((n-1)/2)
@@ -51,7 +51,8 @@ struct CarreauViscosity
     //- Infinite-shear viscosity [Pa s]
     double etaInf = 0;
 
-    //- Time constant k [s] (MODEL.md: never call it lambda)
+    //- Time constant k [s] (docs/model.md "Symbols that clash": never
+    //  call it lambda)
     double k = 0;
 
     //- Power-law index n

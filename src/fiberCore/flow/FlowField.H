@@ -7,7 +7,7 @@ Class
 
 Description
     The one interface through which the core reads the matrix flow
-    (MODEL.md "Hydrodynamics"): at given points and time it returns the
+    (docs/model.md "Hydrodynamics"): at given points and time it returns the
     velocity u, the rotation rate Omega = curl(u)/2, the dynamic viscosity
     eta and, where the flow can give it, the velocity gradient
     L_ij = du_i/dx_j (note: OpenFOAM's fvc::grad(U) is L^T).

@@ -6,8 +6,8 @@ Class
     fiberCore::ClosestPoints
 
 Description
-    Closest points of the axes of two capsules (MODEL.md "Contacts"): the
-    segment-segment distance with both arc-length parameters clamped to
+    Closest points of the axes of two capsules (docs/model.md "Contacts"):
+    the segment-segment distance with both arc-length parameters clamped to
     [0, l]. This covers cap-cap, cap-cylinder and cylinder-cylinder contact.
     For (near-)parallel axes the points are not unique: the code then picks
     the middle of the overlap of the two axes' projections, so that a

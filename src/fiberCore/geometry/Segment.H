@@ -9,7 +9,7 @@ Description
     One rigid segment of a fiber as the contact and neighbour code sees it:
     a capsule (cylinder with hemispherical caps) of radius a whose axis runs
     from the start hinge x0 along the unit direction p for the length l
-    (MODEL.md "Fibers").
+    (docs/model.md "Fibers").
 
 Usage
     Segment s{x0, p, l, a};

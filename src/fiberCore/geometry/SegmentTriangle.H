@@ -7,7 +7,7 @@ Class
 
 Description
     Closest points of a capsule axis (Segment) and a triangle P0 P1 P2
-    (MODEL.md "Contacts", walls): the minimum of |q - x(s)| over s in
+    (docs/model.md "Walls"): the minimum of |q - x(s)| over s in
     [0, l] and q in the closed triangle, with the feature of the triangle
     that holds q (its interior, an edge k = P_k P_{k+1}, or a vertex k).
 

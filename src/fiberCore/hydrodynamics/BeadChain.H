@@ -6,12 +6,12 @@ Class
     fiberCore::BeadChain
 
 Description
-    The dissertation's hydrodynamics (MODEL.md "beadChain"): each segment is
-    a row of touching beads of radius a = d/2; bead j feels Stokes drag
-    F = 6 pi eta a (u - v - w x r_j) and torque T = 8 pi eta a^3 (Omega - w)
-    with the local eta, u, Omega at its centre.
+    The dissertation's hydrodynamics (docs/model.md "beadChain"): each
+    segment is a row of touching beads of radius a = d/2; bead j feels
+    Stokes drag F = 6 pi eta a (u - v - w x r_j) and torque
+    T = 8 pi eta a^3 (Omega - w) with the local eta, u, Omega at its centre.
 
-    Non-integer l/d (MODEL.md open): the beads are laid out per FIBER, not
+    Non-integer l/d (an open choice): the beads are laid out per FIBER, not
     per segment: N_b = max(1, round(L/d)) beads at arc lengths
     S_k = (k - 1/2) L/N_b along the contour, each belonging to the segment
     that contains it (a bead exactly on a hinge goes to the later segment).

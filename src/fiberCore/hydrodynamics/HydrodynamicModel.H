@@ -7,7 +7,7 @@ Class
 
 Description
     Abstract hydrodynamic resistance of the segments of one chain
-    (MODEL.md "Hydrodynamics"). A model
+    (docs/model.md "Hydrodynamics"). A model
       1. lays out flow sample points along each segment (arc length s from
          the segment's start hinge, and a weight), and
       2. from the FlowSamples there returns the segment's linear

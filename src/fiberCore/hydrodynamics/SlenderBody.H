@@ -6,9 +6,9 @@ Class
     fiberCore::SlenderBody
 
 Description
-    Local anisotropic slender-body resistance (MODEL.md "slenderBody"),
-    calibrated to Jeffery-Cox. Per unit length at arc length s of segment i
-    (r = s p):
+    Local anisotropic slender-body resistance (docs/model.md
+    "slenderBody"), calibrated to Jeffery-Cox. Per unit length at arc
+    length s of segment i (r = s p):
         f = -(zetaPar p p + zetaPerp (I - p p)) (v + w x r - u(r))
         zetaPerp = 4 pi eta/(ln(2 rp) + 1/2),
         zetaPar  = 2 pi eta/(ln(2 rp) - 1/2),

@@ -3,7 +3,8 @@
   License: GPL-3.0-or-later
 -------------------------------------------------------------------------------
 Description
-    Linear stability of explicit bending (MODEL.md "Bending"). For a
+    Linear stability of explicit bending (docs/model.md "Bending"; the
+    derivation and closed forms in docs/model.md "Stability limits"). For a
     straight chain of N equal segments (length l, diameter d, modulus E) in
     quiescent fluid of viscosity eta, small hinge angles obey
     dtheta/dt = G theta; the columns of G are obtained from the chain solve

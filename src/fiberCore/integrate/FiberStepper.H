@@ -6,9 +6,9 @@ Class
     fiberCore::FiberStepper
 
 Description
-    One time step of all fibers (MODEL.md "Time integration"): per fiber
-    sample the flow at the hydrodynamic model's points, assemble the chain
-    system (hydrodynamics + SegmentLoads + hinge bending), solve it, and
+    One time step of all fibers (docs/model.md "Time integration"): per
+    fiber sample the flow at the hydrodynamic model's points, assemble the
+    chain system (hydrodynamics + SegmentLoads + hinge bending), solve it, and
     advance: p_i rotated by w_i dt (Rodrigues), x_1 moved by v_1 dt, hinges
     rebuilt x_{i+1} = x_i + l_i p_i (no stretching).
 

@@ -7,7 +7,7 @@ Description
     |phi| about phi/|phi|) with Rodrigues' formula
         p' = p cos(phi) + (k x p) sin(phi) + k (k.p)(1 - cos(phi)),
     1 - cos written as 2 sin^2(phi/2) (no cancellation), so |p'| = |p| to
-    round-off (MODEL.md "Time integration").
+    round-off (docs/model.md "Time integration").
 
 Usage
     p = rotate(p, w*dt);

@@ -6,7 +6,7 @@ Class
     fiberCore::CellList
 
 Description
-    Uniform cell-list neighbour search (MODEL.md "Neighbour search";
+    Uniform cell-list neighbour search (docs/model.md "Neighbour search";
     dissertation 3.3): segments are binned by centre into cubic-ish cells of
     edge >= l_max + range, so any pair whose axes come closer than range has
     centres in the same or adjacent cells (27-cell stencil). Broad phase:

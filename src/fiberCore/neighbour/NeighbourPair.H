@@ -6,7 +6,7 @@ Class
     fiberCore::NeighbourPair, fiberCore::SegmentId, fiberCore::PeriodicBox
 
 Description
-    What the neighbour search hands to the contact code (MODEL.md
+    What the neighbour search hands to the contact code (docs/model.md
     "Neighbour search"):
     - NeighbourPair: global segment indices i < j and the periodic image
       shift: the contact is between segment i and segment j translated by

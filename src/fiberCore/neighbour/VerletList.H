@@ -6,8 +6,8 @@ Class
     fiberCore::VerletList
 
 Description
-    Verlet neighbour list with a skin (MODEL.md "Neighbour search"): the
-    CellList is searched with range = cutoff + skin, and reused until the
+    Verlet neighbour list with a skin (docs/model.md "Neighbour search"):
+    the CellList is searched with range = cutoff + skin, and reused until the
     largest end-point displacement since that build exceeds skin/2. Every
     axis point is a convex combination of the two ends, so it has moved at
     most as far as the farther end; two axes have then approached by at most

@@ -6,8 +6,8 @@ Class
     fiberCore::FiberSet
 
 Description
-    The state of all fibers (MODEL.md "Fibers"), stored as a structure of
-    arrays that is contiguous per fiber:
+    The state of all fibers (docs/model.md "Fibers"), stored as a structure
+    of arrays that is contiguous per fiber:
       - segments (directions p, lengths l, rates v w, AB2 history) of fiber
         f are the global indices segBegin(f) .. segBegin(f+1)-1;
       - hinges of fiber f are hingeBegin(f) .. hingeBegin(f)+N_f, with
