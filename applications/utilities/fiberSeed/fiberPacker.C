@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "fiberPacker.H"
+#include "coreVectors.H"
 
 #include <algorithm>
 #include <cmath>
@@ -12,11 +13,6 @@
 
 namespace
 {
-
-inline fiberCore::Vector3 toEigen(const Foam::vector& v)
-{
-    return fiberCore::Vector3(v.x(), v.y(), v.z());
-}
 
 // The most cells of the grid
 constexpr double maxCells = 4e6;
@@ -237,8 +233,8 @@ Foam::scalar Foam::fiberPacker::overlap
             return true;
         });
     }
-    push = vector(F.x(), F.y(), F.z());
-    torque = vector(T.x(), T.y(), T.z());
+    push = toFoam(F);
+    torque = toFoam(T);
     return E;
 }
 

@@ -94,6 +94,11 @@ public:
     //- Read <method>Coeffs of dict
     seedRegion(const fvMesh& mesh, const dictionary& dict, regionType type);
 
+    regionType type() const
+    {
+        return type_;
+    }
+
     const boundBox& bounds() const
     {
         return bb_;
