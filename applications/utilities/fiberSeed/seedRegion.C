@@ -110,6 +110,11 @@ Foam::seedRegion::seedRegion
             break;
         }
     }
+
+    if (type_ != regionType::cellZone)
+    {
+        checkIntersectsMesh(dict);
+    }
 }
 
 
@@ -123,6 +128,113 @@ bool Foam::seedRegion::insideCells(const point& x) const
         return false;
     }
     return type_ != regionType::cellZone || inZone_[celli];
+}
+
+
+bool Foam::seedRegion::inShape(const point& x) const
+{
+    if (type_ == regionType::cylinder)
+    {
+        const vector r(x - p1_);
+        const scalar h = r & axis_;
+        return
+            h >= 0 && h <= height_
+         && magSqr(r - h*axis_) <= sqr(radius_);
+    }
+    return bb_.contains(x);
+}
+
+
+bool Foam::seedRegion::sampleInMesh() const
+{
+    // A lattice over the overlap of the bounding boxes
+    const boundBox& meshBb = mesh_.bounds();
+    const boundBox common
+    (
+        max(bb_.min(), meshBb.min()),
+        min(bb_.max(), meshBb.max())
+    );
+    const label n = 16;
+    for (label i = 0; i < n; ++i)
+    {
+        for (label j = 0; j < n; ++j)
+        {
+            for (label k = 0; k < n; ++k)
+            {
+                const vector u(vector(i + 0.5, j + 0.5, k + 0.5)/n);
+                const point x(common.min() + cmptMultiply(u, common.span()));
+                if (inShape(x) && mesh_.findCell(x) >= 0)
+                {
+                    return true;
+                }
+            }
+        }
+    }
+
+    // The cylinder's axis
+    if (type_ == regionType::cylinder)
+    {
+        const label nAxis = 256;
+        for (label k = 0; k < nAxis; ++k)
+        {
+            const point x(p1_ + ((k + 0.5)/nAxis*height_)*axis_);
+            if (mesh_.findCell(x) >= 0)
+            {
+                return true;
+            }
+        }
+    }
+
+    // A cell centre in the region
+    for (const point& x : mesh_.cellCentres())
+    {
+        if (inShape(x))
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
+void Foam::seedRegion::checkIntersectsMesh(const dictionary& dict) const
+{
+    const boundBox& meshBb = mesh_.bounds();
+    const bool overlap = meshBb.overlaps(bb_);
+    if (overlap && sampleInMesh())
+    {
+        return;
+    }
+
+    OStringStream region;
+    region << dict.dictName() << " ";
+    if (type_ == regionType::box)
+    {
+        region << "min " << bb_.min() << " max " << bb_.max();
+    }
+    else
+    {
+        region
+            << "p1 " << p1_ << " p2 " << (p1_ + height_*axis_)
+            << " radius " << radius_ << ", bounding box " << bb_.min()
+            << " " << bb_.max();
+    }
+    FatalIOErrorInFunction(dict)
+        << "The seeding region (method " << regionTypeNames[type_] << ")"
+        << " does not intersect the mesh: " << region.str().c_str()
+        << "; the mesh's bounding box is " << meshBb.min() << " "
+        << meshBb.max() << "." << nl
+        << (
+               overlap
+             ? "The bounding boxes overlap, but no sample point of the"
+               " region lies in a cell of the mesh."
+             : "The bounding boxes do not overlap."
+           ) << nl
+        << "Hint: give " << dict.dictName() << " in the mesh's coordinates"
+        << " and units (metres, after blockMesh's scale) so that the"
+        << " region lies inside the mesh, or seed a cellZone (method"
+        << " cellZone)." << nl
+        << "Nothing was written." << nl << exit(FatalIOError);
 }
 
 

@@ -25,6 +25,15 @@ Description
     fiber within the mesh). The region volume is the geometric one (box,
     cylinder) or the sum of the zone's cell volumes.
 
+    A box or cylinder that does not intersect the mesh is a FatalIOError
+    at construction, before any packing (else every trial fails and the
+    packing reads as saturated): it intersects when the bounding boxes
+    overlap and one sample point of the region lies in a cell: a 16^3
+    lattice over the overlap of the bounding boxes (the points inside the
+    region), 256 points on the cylinder's axis (a cylinder thinner than
+    the lattice), or a cell centre inside the region (a region thinner
+    than both). A cellZone lies in the mesh by construction.
+
     sampleCentre() draws the centre for a given direction uniformly over
     the box (or bounding box) shrunk by a + (L/2)|p_i| per axis, i.e. over
     the centres that can contain the fiber (box: exactly those), so that
@@ -88,6 +97,17 @@ private:
 
     //- A point inside a cell of the mesh (and of the zone)
     bool insideCells(const point& x) const;
+
+    //- Whether the point x lies in the box or cylinder
+    bool inShape(const point& x) const;
+
+    //- Whether some sample point of the box or cylinder lies in a cell
+    //  (class description)
+    bool sampleInMesh() const;
+
+    //- FatalIOError naming dict (the <method>Coeffs) unless the box or
+    //  cylinder intersects the mesh
+    void checkIntersectsMesh(const dictionary& dict) const;
 
 public:
 
