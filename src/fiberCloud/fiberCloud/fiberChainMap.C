@@ -332,7 +332,11 @@ void Foam::fiberChainMap::gather
 }
 
 
-Foam::label Foam::fiberChainMap::scatter(Cloud<fiberSegment>& cloud)
+Foam::label Foam::fiberChainMap::scatter
+(
+    Cloud<fiberSegment>& cloud,
+    scalar& lengthOut
+)
 {
     const Vector<label>& D = mesh_.solutionD();
 
@@ -382,6 +386,7 @@ Foam::label Foam::fiberChainMap::scatter(Cloud<fiberSegment>& cloud)
         {
             removed.insert(removed.end(), &segs_[k0], &segs_[k0] + N);
             ++nRemoved;
+            lengthOut += fibers_.contourLength(f);
         }
     }
     for (fiberSegment* s : removed)

@@ -174,8 +174,9 @@ public:
         );
 
         //- Move the particles to the fibers' segments; returns the number
-        //  of fibers removed at outlets (their particles deleted)
-        label scatter(Cloud<fiberSegment>& cloud);
+        //  of fibers removed at outlets (their particles deleted) and adds
+        //  their length to lengthOut
+        label scatter(Cloud<fiberSegment>& cloud, scalar& lengthOut);
 
         //- The fibers
         fiberCore::FiberSet& fibers()

@@ -8,6 +8,7 @@
 #include "fiberContactManager.H"
 #include "fiberProgressLog.H"
 #include "fiberOrientationRecords.H"
+#include "fiberStepGuard.H"
 #include "fiberEulerianFields.H"
 #include "HashSet.H"
 #include "MinMax.H"
@@ -61,7 +62,117 @@ namespace
 }
 
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+    using namespace Foam;
+
+    //- A material property that must be > 0: the valid range in the
+    //  message (E = 0 would divide by zero in the critical angle)
+    scalar positive(const dictionary& dict, const word& key, const char* unit)
+    {
+        const scalar v = dict.get<scalar>(key);
+        if (!(v > 0) || !std::isfinite(v))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Keyword " << key << " in " << dict.name() << " is " << v
+                << ": it must be a finite value > 0 " << unit
+                << " (valid range (0, inf))" << exit(FatalIOError);
+        }
+        return v;
+    }
+
+    //- The model names of a selection table
+    template<class Table>
+    wordList coeffsNames(const Table* table)
+    {
+        wordList names;
+        if (table)
+        {
+            for (const word& m : table->sortedToc())
+            {
+                names.append(m + "Coeffs");
+            }
+        }
+        return names;
+    }
+
+    //- Warn about every keyword of dict not in known (a misspelled
+    //  optional keyword is silently ignored otherwise)
+    void warnUnknown(const dictionary& dict, const wordList& known)
+    {
+        for (const entry& e : dict)
+        {
+            if (!known.found(e.keyword()))
+            {
+                WarningInFunction
+                    << "Unknown keyword " << e.keyword() << " in "
+                    << dict.name() << ": ignored. Known here: "
+                    << flatOutput(known) << endl;
+            }
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::fiberCloud::warnUnknownKeywords(const dictionary& dict) const
+{
+    warnUnknown
+    (
+        dict,
+        {
+            "material", "hydrodynamics", "flowProvider", "integrator",
+            "bending", "contact", "friction", "wall", "breakage",
+            "logInterval", "orientationInterval", "eulerianFields",
+            "profile", "guard"
+        }
+    );
+    warnUnknown(dict.subDict("material"), {"rho", "E", "sigmaU"});
+    if (dict.isDict("guard"))
+    {
+        warnUnknown
+        (
+            dict.subDict("guard"), {"stop", "velocityFactor", "jumpFraction"}
+        );
+    }
+
+    // A concern: its model and the coefficients of any model (those of
+    // models not selected count as known: tutorials keep several)
+    const auto concern = [&dict](const word& name, wordList known)
+    {
+        if (dict.isDict(name))
+        {
+            known.append("model");
+            warnUnknown(dict.subDict(name), known);
+        }
+    };
+    concern
+    (
+        "hydrodynamics",
+        coeffsNames(hydrodynamicsModel::dictionaryConstructorTablePtr_)
+    );
+    concern
+    (
+        "flowProvider",
+        coeffsNames(flowProviderModel::dictionaryConstructorTablePtr_)
+    );
+    wordList integratorKnown
+    (
+        coeffsNames(integratorModel::dictionaryConstructorTablePtr_)
+    );
+    integratorKnown.append(word("solver"));
+    integratorKnown.append(word("residualTol"));
+    concern("integrator", integratorKnown);
+    concern("bending", coeffsNames(bendingModel::dictionaryConstructorTablePtr_));
+    concern("contact", coeffsNames(contactModel::dictionaryConstructorTablePtr_));
+    concern("friction", coeffsNames(frictionModel::dictionaryConstructorTablePtr_));
+    concern("wall", coeffsNames(wallModel::dictionaryConstructorTablePtr_));
+    concern("breakage", coeffsNames(breakageModel::dictionaryConstructorTablePtr_));
+}
+
 
 void Foam::fiberCloud::readProperties()
 {
@@ -82,11 +193,12 @@ void Foam::fiberCloud::readProperties()
     const dictionary& dict = properties_();
     Info<< "Reading " << dict.name() << nl;
 
+    warnUnknownKeywords(dict);
     const dictionary& mat = dict.subDict("material");
     // rho > 0: eta = rho nu must not vanish (singular chain system)
     rho_ = mat.getCheck<scalar>("rho", scalarMinMax(VSMALL, GREAT));
-    E_ = mat.getCheck<scalar>("E", scalarMinMax::ge(0));
-    sigmaU_ = mat.getCheck<scalar>("sigmaU", scalarMinMax::ge(0));
+    E_ = positive(mat, "E", "[Pa]");
+    sigmaU_ = positive(mat, "sigmaU", "[Pa]");
     Info<< "    material: rho " << rho_ << " kg/m^3, E " << E_
         << " Pa, sigmaU " << sigmaU_ << " Pa" << nl;
 
@@ -126,6 +238,8 @@ void Foam::fiberCloud::readProperties()
         new fiberOrientationRecords(mesh_.time(), name(), orientationInterval)
     );
 
+    guard_.reset(new fiberStepGuard(dict, name()));
+
     stepper_.reset
     (
         new fiberCore::FiberStepper
@@ -162,6 +276,13 @@ void Foam::fiberCloud::start()
     (
         map_->fibers(), state_.lRef(), shifts, map_->rotational()
     );
+    guard_->start
+    (
+        *map_, *flowProvider_, hydrodynamics_->core(),
+        stepper_->integrator(), *bending_, *contact_,
+        state_.time(), mesh_.time().deltaTValue()
+    );
+    lengthStart_ = totalLength();
     if (orientations_->on())
     {
         orientations_->write(map_->fibers(), state_.time());
@@ -229,6 +350,7 @@ void Foam::fiberCloud::step(const scalar t0, const scalar dt)
         {
             stopOnFailure(f, st, t0, dt);
         }
+        guard_->checkFiber(all, f, *stepper_, t0, dt);
     }
     if (profile_.on())
     {
@@ -339,7 +461,7 @@ void Foam::fiberCloud::fiberStep(const scalar t0, const scalar dt)
     nSegmentsNow_ = map_->fibers().nSegments();
     profile_.stop(fiberProfile::breakage, tp);
     tp = profile_.start();
-    state_.nRemoved() += map_->scatter(*this);
+    state_.nRemoved() += map_->scatter(*this, lengthOut_);
     profile_.stop(fiberProfile::scatter, tp);
     profile_.count(nSegmentsNow_);
 }
@@ -389,6 +511,8 @@ Foam::fiberCloud::fiberCloud
     E_(0),
     sigmaU_(0),
     state_(mesh, cloudName),
+    lengthStart_(0),
+    lengthOut_(0),
     nFibersNow_(0),
     nSegmentsNow_(0)
 {
@@ -492,6 +616,7 @@ void Foam::fiberCloud::evolve(const label nSubCycles)
     // restart it is the exact time the time name was rounded from
     const scalar t0 = state_.time();
     state_.checkClock(runTime.value() - dt, "at the start of the step");
+    guard_->checkTimeStep(dt);
 
     // nSubCycles equal fiber steps, each sampling the flow at its own
     // start time t0 + k h
@@ -533,6 +658,12 @@ void Foam::fiberCloud::writeFields() const
     }
     if (stepper_)
     {
+        // Nothing wrong is written: the invariants first
+        guard_->checkInvariants
+        (
+            *this, map_->shifts(), lengthStart_, lengthOut_
+        );
+
         // Counters a restart needs, with full precision
         state_.write();
     }

@@ -160,6 +160,7 @@ class fiberChainMap;
 class fiberContactManager;
 class fiberProgressLog;
 class fiberOrientationRecords;
+class fiberStepGuard;
 
 /*---------------------------------------------------------------------------*\
                          Class fiberCloud Declaration
@@ -202,6 +203,12 @@ class fiberCloud
         std::unique_ptr<fiberContactManager> contacts_;
         std::unique_ptr<fiberProgressLog> log_;
         std::unique_ptr<fiberOrientationRecords> orientations_;
+        std::unique_ptr<fiberStepGuard> guard_;
+
+        //- Total length at the start of this run and the length that left
+        //  through outlets since [m] (the guard's length invariant)
+        scalar lengthStart_;
+        scalar lengthOut_;
 
         //- Fibers and segments of the last step
         label nFibersNow_;
@@ -219,6 +226,9 @@ class fiberCloud
 
         //- Read the properties and construct the sub-models
         void readProperties();
+
+        //- Warn about the keywords of the properties that no model reads
+        void warnUnknownKeywords(const dictionary& dict) const;
 
         //- Gather the fibers once and start the models on them
         void start();

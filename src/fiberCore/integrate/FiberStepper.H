@@ -204,6 +204,25 @@ public:
         return maxResidual_;
     }
 
+    //- The flow samples of the last assembled fiber, and where they are
+    //  (the hydrodynamic model's layout: arc lengths from each segment's
+    //  start hinge)
+    const std::vector<FlowSample>& samples() const
+    {
+        return samples_;
+    }
+
+    const SampleLayout& layout() const
+    {
+        return layout_;
+    }
+
+    //- The time integrator in use
+    const TimeIntegrator& integrator() const
+    {
+        return integrator_;
+    }
+
     //- The chain system (its last solution)
     const ChainSystem& system() const
     {

@@ -53,6 +53,11 @@ public:
         const SegmentLoads* loads
     ) const = 0;
 
+    //- Stability interval on the negative real axis, in units of
+    //  rate x dt: a mode decaying at the rate lambda is stable for
+    //  lambda dt < stabilityRadius() (Euler 2, AB2 1)
+    virtual double stabilityRadius() const = 0;
+
     //- The built-in integrator of a scheme
     static const TimeIntegrator& builtIn(TimeScheme scheme);
 
@@ -80,6 +85,11 @@ class EulerIntegrator
     public TimeIntegrator
 {
 public:
+
+    double stabilityRadius() const override
+    {
+        return 2;
+    }
 
     SolveStatus advance
     (
@@ -113,6 +123,11 @@ class AdamsBashforth2Integrator
     );
 
 public:
+
+    double stabilityRadius() const override
+    {
+        return 1;
+    }
 
     SolveStatus advance
     (

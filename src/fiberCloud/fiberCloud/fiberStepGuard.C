@@ -1,0 +1,444 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "fiberStepGuard.H"
+#include "fiberCloud.H"
+#include "fiberChainMap.H"
+#include "fiberChainOrder.H"
+#include "flowProviderModel.H"
+#include "bendingModel.H"
+#include "contactModel.H"
+#include "MinMax.H"
+#include "integrate/BendingStability.H"
+#include "integrate/TimeIntegrator.H"
+#include <map>
+#include <tuple>
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::fiberStepGuard::fiberStepGuard
+(
+    const dictionary& cloudDict,
+    const word& cloudName
+)
+:
+    cloudName_(cloudName),
+    stop_(cloudDict.subOrEmptyDict("guard").getOrDefault<bool>("stop", true)),
+    velocityFactor_
+    (
+        cloudDict.subOrEmptyDict("guard").getCheckOrDefault<scalar>
+        (
+            "velocityFactor", 10, scalarMinMax(1, GREAT)
+        )
+    ),
+    jumpFraction_
+    (
+        cloudDict.subOrEmptyDict("guard").getCheckOrDefault<scalar>
+        (
+            "jumpFraction", 0.5, scalarMinMax(VSMALL, GREAT)
+        )
+    ),
+    Uref_(0),
+    gdotRef_(0),
+    dtBending_(GREAT),
+    dtContact_(GREAT),
+    dtChecked_(-1),
+    nWarnings_(0)
+{
+    if (!stop_)
+    {
+        WarningInFunction
+            << "Cloud " << cloudName_ << ": guard { stop false; }: the"
+            << " stability checks only warn; a run past them may be"
+            << " silently wrong" << endl;
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::fiberStepGuard::violation(const string& what) const
+{
+    if (stop_)
+    {
+        FatalErrorInFunction
+            << "Cloud " << cloudName_ << ": " << what.c_str() << nl
+            << "    (the stability guard, docs/model.md \"Stability"
+            << " limits\"; nothing of this step is written. Experts can"
+            << " turn the stop into a warning: guard { stop false; })"
+            << exit(FatalError);
+    }
+    // At most 10 warnings, then every 1000th
+    const label n = nWarnings_++;
+    if (n < 10 || n % 1000 == 0)
+    {
+        WarningInFunction
+            << "Cloud " << cloudName_ << " (" << n + 1 << "): "
+            << what.c_str() << endl;
+    }
+}
+
+
+void Foam::fiberStepGuard::scan
+(
+    const std::vector<fiberCore::FlowSample>& s,
+    const std::vector<fiberCore::Vector3>& x,
+    scalar& Umax,
+    scalar& gdotMax,
+    scalar& etaMin
+) const
+{
+    for (size_t q = 0; q < x.size(); ++q)
+    {
+        Umax = max(Umax, s[q].u.norm());
+        etaMin = min(etaMin, s[q].eta);
+        scalar gdot = 2*s[q].Omega.norm();
+        if (s[q].hasGradU)
+        {
+            const fiberCore::Matrix3 D =
+                0.5*(s[q].gradU + s[q].gradU.transpose());
+            gdot = max(gdot, std::sqrt(2*D.squaredNorm()));
+        }
+        if (q > 0)
+        {
+            const scalar dx = (x[q] - x[q - 1]).norm();
+            if (dx > 0)
+            {
+                gdot = max(gdot, (s[q].u - s[q - 1].u).norm()/dx);
+            }
+        }
+        gdotMax = max(gdotMax, gdot);
+    }
+}
+
+
+Foam::scalar Foam::fiberStepGuard::bendingLimit
+(
+    const fiberCore::FiberSet& all,
+    const int f,
+    const fiberCore::HydrodynamicModel& hydro,
+    const scalar eta,
+    const scalar radius
+) const
+{
+    // The chain of N segments of the fiber's shortest length: its fastest
+    // mode is at least as fast as the fiber's
+    scalar lMin = GREAT;
+    for (int k = all.segBegin(f); k < all.segBegin(f + 1); ++k)
+    {
+        lMin = min(lMin, all.l[k]);
+    }
+    const fiberCore::FiberMaterial& m = all.material[f];
+    const scalar rate = fiberCore::bendingMaxRate
+    (
+        hydro, all.nSegments(f), lMin, m.d, m.E, eta
+    );
+    return rate > 0 ? radius/rate : GREAT;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::fiberStepGuard::start
+(
+    fiberChainMap& map,
+    const flowProviderModel& flow,
+    const fiberCore::HydrodynamicModel& hydro,
+    const fiberCore::TimeIntegrator& integrator,
+    const bendingModel& bending,
+    const contactModel& contact,
+    const scalar t,
+    const scalar dt
+)
+{
+    const fiberCore::FiberSet& all = map.fibers();
+    const scalar radius = integrator.stabilityRadius();
+    const bool explicitBending = bending.active() && !bending.implicit();
+
+    // The flow on every fiber's segment centres; the bending limit, by its
+    // leading order eta l^4/(E d^4), for the fibers near the smallest
+    // (within a factor 4: the corrections in d/l and ln rp are smaller)
+    std::vector<fiberCore::Vector3> x;
+    std::vector<fiberCore::FlowSample> s;
+    std::vector<scalar> etaMin(all.nFibers(), GREAT);
+    std::vector<scalar> key(all.nFibers(), GREAT);
+    scalar keyMin = GREAT;
+    for (int f = 0; f < all.nFibers(); ++f)
+    {
+        const int N = all.nSegments(f);
+        const int k0 = all.segBegin(f);
+        const int h0 = all.hingeBegin(f);
+        x.resize(N);
+        s.resize(N);
+        for (int i = 0; i < N; ++i)
+        {
+            x[i] = all.x[h0 + i] + 0.5*all.l[k0 + i]*all.p[k0 + i];
+        }
+        flow.setFiber(map.cells(f), &all.x[h0], &all.p[k0], &all.l[k0]);
+        flow.sample(x.data(), N, t, s.data());
+        scan(s, x, Uref_, gdotRef_, etaMin[f]);
+        if (explicitBending && N >= 2)
+        {
+            scalar lMin = GREAT;
+            for (int k = k0; k < k0 + N; ++k)
+            {
+                lMin = min(lMin, all.l[k]);
+            }
+            const fiberCore::FiberMaterial& m = all.material[f];
+            key[f] = etaMin[f]*pow4(lMin)/(m.E*pow4(m.d));
+            keyMin = min(keyMin, key[f]);
+        }
+    }
+    for (int f = 0; explicitBending && f < all.nFibers(); ++f)
+    {
+        if (all.nSegments(f) >= 2 && key[f] <= 4*keyMin)
+        {
+            const scalar dtf = bendingLimit(all, f, hydro, etaMin[f], radius);
+            if (dtf < dtBending_)
+            {
+                const fiberCore::FiberMaterial& m = all.material[f];
+                dtBending_ = dtf;
+                bendingWhy_ = "explicit bending of fiber "
+                  + Foam::name(label(all.id[f])) + " ("
+                  + Foam::name(all.nSegments(f)) + " segments, d "
+                  + Foam::name(m.d) + " m, E " + Foam::name(m.E)
+                  + " Pa, smallest eta on it " + Foam::name(etaMin[f])
+                  + " Pa s)";
+            }
+        }
+    }
+
+    if (contact.active() && all.nSegments())
+    {
+        // The documented rule (docs/core-contact.md): the contact of a
+        // segment of length l_max moving at shearRateRef l_max
+        scalar lMax = 0;
+        scalar aMax = 0;
+        for (const double l : all.l)
+        {
+            lMax = max(lMax, l);
+        }
+        for (const fiberCore::FiberMaterial& m : all.material)
+        {
+            aMax = max(aMax, 0.5*m.d);
+        }
+        const scalar Bev = contact.parameters().ev.Bev;
+        dtContact_ = radius*aMax/(Bev*lMax*contact.shearRateRef());
+        contactWhy_ = "contact stiffness: shearRateRef "
+          + Foam::name(contact.shearRateRef()) + " 1/s, Bev "
+          + Foam::name(Bev) + ", largest segment " + Foam::name(lMax)
+          + " m, radius " + Foam::name(aMax) + " m (shearRateRef l dt < "
+          + Foam::name(radius) + " a/Bev)";
+    }
+    reduce(Uref_, maxOp<scalar>());
+    reduce(gdotRef_, maxOp<scalar>());
+
+    Info<< "fiberCloud " << cloudName_ << ": guard: U_ref " << Uref_
+        << " m/s, shear rate ref " << gdotRef_ << " 1/s (sampled), explicit"
+        << " limits: bending "
+        << (dtBending_ < GREAT ? Foam::name(dtBending_) + " s" : "none")
+        << ", contact "
+        << (dtContact_ < GREAT ? Foam::name(dtContact_) + " s" : "none")
+        << nl << endl;
+    checkTimeStep(dt);
+}
+
+
+void Foam::fiberStepGuard::checkTimeStep(const scalar dt)
+{
+    if (dt == dtChecked_)
+    {
+        return;
+    }
+    dtChecked_ = dt;
+    for (const auto& lim :
+        {
+            std::make_pair(dtBending_, &bendingWhy_),
+            std::make_pair(dtContact_, &contactWhy_)
+        })
+    {
+        if (dt > lim.first)
+        {
+            violation
+            (
+                "deltaT " + Foam::name(dt) + " s exceeds the explicit limit "
+              + Foam::name(lim.first) + " s of the " + *lim.second
+              + ". Use deltaT <= " + Foam::name(0.5*lim.first) + " s"
+              + (lim.second == &bendingWhy_
+                ? ", or implicit bending (linearHingeCoeffs { implicit true; })"
+                : ", or a softer contact (smaller Bev, larger cutoff)")
+            );
+        }
+    }
+}
+
+
+void Foam::fiberStepGuard::checkFiber
+(
+    const fiberCore::FiberSet& all,
+    const int f,
+    const fiberCore::FiberStepper& stepper,
+    const scalar t0,
+    const scalar dt
+)
+{
+    const std::vector<fiberCore::FlowSample>& s = stepper.samples();
+    const fiberCore::SampleLayout& lay = stepper.layout();
+    const int N = all.nSegments(f);
+    const int k0 = all.segBegin(f);
+    const int h0 = all.hingeBegin(f);
+    const scalar L = all.contourLength(f);
+
+    // The references grow with what the fibers sample (an unsteady flow:
+    // the first sample of each segment)
+    for (int i = 0; i < N; ++i)
+    {
+        const fiberCore::FlowSample& si = s[lay.begin[i]];
+        Uref_ = max(Uref_, si.u.norm());
+        gdotRef_ = max(gdotRef_, 2*si.Omega.norm());
+        if (si.hasGradU)
+        {
+            const fiberCore::Matrix3 D = 0.5*(si.gradU + si.gradU.transpose());
+            gdotRef_ = max(gdotRef_, std::sqrt(2*D.squaredNorm()));
+        }
+    }
+
+    const scalar bound = velocityFactor_*(Uref_ + gdotRef_*L);
+    for (int i = 0; i < N; ++i)
+    {
+        const int k = k0 + i;
+        const fiberCore::Vector3& p = all.p[k];
+        for (int q = lay.begin[i]; q < lay.begin[i + 1]; ++q)
+        {
+            const fiberCore::Vector3 vq =
+                all.v[k] + all.w[k].cross(lay.s[q]*p);
+            const scalar slip = (vq - s[q].u).norm();
+            if (slip > bound)
+            {
+                violation
+                (
+                    "fiber " + Foam::name(label(all.id[f])) + ", segment "
+                  + Foam::name(i) + ", step from time " + Foam::name(t0)
+                  + " by " + Foam::name(dt) + " s: speed relative to the"
+                  + " flow |v - u| = " + Foam::name(slip) + " m/s beyond "
+                  + Foam::name(velocityFactor_) + " (U_ref + gdot_ref L) = "
+                  + Foam::name(bound) + " m/s at "
+                  + Foam::name(vector(all.x[h0 + i].x(), all.x[h0 + i].y(),
+                        all.x[h0 + i].z()))
+                  + ": deltaT too large for the stiffness (bending,"
+                  + " contact) or a contact first seen at deep overlap"
+                );
+                return;
+            }
+        }
+        const fiberCore::Vector3 vc =
+            all.v[k] + all.w[k].cross(0.5*all.l[k]*p);
+        if (vc.norm()*dt > jumpFraction_*L)
+        {
+            violation
+            (
+                "fiber " + Foam::name(label(all.id[f])) + ", segment "
+              + Foam::name(i) + ", step from time " + Foam::name(t0)
+              + " by " + Foam::name(dt) + " s: the centre jumps "
+              + Foam::name(vc.norm()*dt) + " m, more than "
+              + Foam::name(jumpFraction_) + " L = "
+              + Foam::name(jumpFraction_*L) + " m: reduce deltaT"
+            );
+            return;
+        }
+    }
+}
+
+
+void Foam::fiberStepGuard::checkInvariants
+(
+    const fiberCloud& cloud,
+    const UList<periodicTransform>& shifts,
+    const scalar lengthStart,
+    const scalar lengthOut
+) const
+{
+    std::vector<const fiberSegment*> segs;
+    segs.reserve(cloud.size());
+    scalar total = 0;
+    for (const fiberSegment& s : cloud)
+    {
+        segs.push_back(&s);
+        total += s.length();
+        const bool finite =
+            std::isfinite(mag(s.position())) && std::isfinite(mag(s.v()))
+         && std::isfinite(mag(s.w())) && std::isfinite(mag(s.direction()));
+        if (!finite || mag(mag(s.direction()) - 1) > 1e-9)
+        {
+            violation
+            (
+                "at the write of time " + cloud.time().timeName()
+              + ": fiber " + Foam::name(s.fiberId()) + ", segment "
+              + Foam::name(s.segmentIndex()) + " has "
+              + (finite ? "a direction of length "
+                  + Foam::name(mag(s.direction())) : string("non-finite fields"))
+            );
+        }
+    }
+    sortIntoChains
+    (
+        segs,
+        [](const fiberSegment* s)
+        {
+            return chainKey(s->fiberId(), s->segmentIndex());
+        }
+    );
+    for (size_t j = 1; j < segs.size(); ++j)
+    {
+        const fiberSegment& a = *segs[j - 1];
+        const fiberSegment& b = *segs[j];
+        if
+        (
+            a.fiberId() != b.fiberId()
+         || a.status() >= fiberCloud::statusOutlet
+         || b.status() >= fiberCloud::statusOutlet
+        )
+        {
+            continue;
+        }
+        // (the chains are unwrapped: across a cyclic pair the particles
+        // meet in the image)
+        scalar gap = mag(b.startHinge() - a.endHinge());
+        for (const periodicTransform& T : shifts)
+        {
+            gap = min(gap, mag(T.map(b.startHinge()) - a.endHinge()));
+        }
+        if (gap > 1e-8*max(a.length(), b.length()))
+        {
+            violation
+            (
+                "at the write of time " + cloud.time().timeName()
+              + ": fiber " + Foam::name(a.fiberId()) + " is open between"
+              + " segments " + Foam::name(a.segmentIndex()) + " and "
+              + Foam::name(b.segmentIndex()) + " (gap " + Foam::name(gap)
+              + " m)"
+            );
+        }
+    }
+
+    // The sum of n lengths carries at most n eps of it in roundoff
+    reduce(total, sumOp<scalar>());
+    const label n = returnReduce(label(segs.size()), sumOp<label>());
+    const scalar tol = 2*(n + 1)*SMALL*lengthStart;
+    if (mag(total + lengthOut - lengthStart) > tol)
+    {
+        violation
+        (
+            "at the write of time " + cloud.time().timeName()
+          + ": total fiber length " + Foam::name(total) + " m + "
+          + Foam::name(lengthOut) + " m left through outlets differs from"
+          + " the start's " + Foam::name(lengthStart) + " m by more than"
+          + " the roundoff " + Foam::name(tol) + " m"
+        );
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,198 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::fiberStepGuard
+
+Description
+    A run is either right or stopped with a message: the explicit limits
+    of the time step, checked at start-up (and again when deltaT changes),
+    cheap checks on every fiber after every step, and the invariants of the
+    cloud at every write. The limits are derived in docs/model.md
+    "Stability limits"; each stop names the fiber, the time, the criterion
+    and a remedy, and comes before anything of the step is written.
+
+    Start-up, with the integrator's stability radius r (Euler 2, AB2 1):
+      - explicit bending (linearHinge, implicit false): dt < r/Lambda_max,
+        Lambda_max the fastest bending decay rate of the discrete chain
+        (fiberCore::bendingMaxRate) for each fiber's N, shortest segment,
+        d, E and the smallest eta sampled on it;
+      - contact stiffness (the documented rule of docs/core-contact.md):
+        shearRateRef l_max dt < r a/B_ev.
+    Every step, per fiber (from the flow samples of its solve):
+      - |v_q - u_q| <= velocityFactor (U_ref + gdot_ref L) at every sample
+        point q (v_q = v + w x (s_q p)), U_ref and gdot_ref the largest
+        |u| and shear rate sampled so far (a difference, not a ratio to
+        |u|, which vanishes at walls and stagnation points). Legitimate
+        motion stays within U_ref + 0.9 gdot_ref L (docs/model.md
+        "Velocity bound for a per-step guard", which recommends 2), but
+        explicit wall contacts overshoot it in transients, measured: 3.2
+        |u| on the first touch at the contact limit (tests/cases/wallStop),
+        4.3 |u| in a concave corner of curved wall patches at a seventh of
+        it (tests/cases/wallPatches, step). Hence the default factor 10,
+        more than twice the largest transient seen; the blow-ups the guard
+        is for are beyond 1e3 (issue 9: 3e5 m/s in a flow of 10 m/s);
+      - a segment centre moves less than jumpFraction L in one step.
+    At every write (the particles):
+      - finite positions and fields, unit directions (|p| - 1 < 1e-9);
+      - closed chains: consecutive segments of a fiber meet to within
+        1e-8 l, directly or across a cyclic pair (tracking places each
+        centre within 1e-9 l of its target; parked segments, status >= 2,
+        are skipped);
+      - the total length is conserved, except what left through outlets.
+
+Usage
+    In constant/<cloud>Properties, all optional:
+    \verbatim
+    guard
+    {
+        stop            true;   // false: warn only (experts)
+        velocityFactor  10;     // docs/model.md "Velocity bound"
+        jumpFraction    0.5;    // of the fiber's contour length
+    }
+    \endverbatim
+
+SourceFiles
+    fiberStepGuard.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberStepGuard_H
+#define fiberStepGuard_H
+
+#include "dictionary.H"
+#include "integrate/FiberStepper.H"
+#include "periodicShifts.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class fiberCloud;
+class fiberChainMap;
+class flowProviderModel;
+class bendingModel;
+class contactModel;
+
+/*---------------------------------------------------------------------------*\
+                        Class fiberStepGuard Declaration
+\*---------------------------------------------------------------------------*/
+
+class fiberStepGuard
+{
+    // Private data
+
+        const word cloudName_;
+
+        //- Stop on a violation (false: warn)
+        const bool stop_;
+
+        //- k of the velocity bound
+        const scalar velocityFactor_;
+
+        //- Largest centre jump per step, fraction of L
+        const scalar jumpFraction_;
+
+        //- Largest |u| [m/s] and shear rate [1/s] sampled so far
+        scalar Uref_;
+        scalar gdotRef_;
+
+        //- The explicit limits [s] (GREAT: none) and what set them
+        scalar dtBending_;
+        scalar dtContact_;
+        string bendingWhy_;
+        string contactWhy_;
+
+        //- The deltaT last checked against them
+        scalar dtChecked_;
+
+        //- Violations warned about (stop false)
+        mutable label nWarnings_;
+
+
+    // Private Member Functions
+
+        //- Stop or warn
+        void violation(const string& what) const;
+
+        //- The largest |u|, shear rate and the smallest eta of a fiber's
+        //  samples (shear rate: sqrt(2 D:D) with gradU, else 2 |Omega|,
+        //  and the differences of u along the fiber)
+        void scan
+        (
+            const std::vector<fiberCore::FlowSample>& s,
+            const std::vector<fiberCore::Vector3>& x,
+            scalar& Umax,
+            scalar& gdotMax,
+            scalar& etaMin
+        ) const;
+
+        //- The explicit bending limit of fiber f with viscosity eta
+        scalar bendingLimit
+        (
+            const fiberCore::FiberSet& fibers,
+            const int f,
+            const fiberCore::HydrodynamicModel& hydro,
+            const scalar eta,
+            const scalar radius
+        ) const;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the cloud's properties (optional sub-dict guard)
+        fiberStepGuard(const dictionary& cloudDict, const word& cloudName);
+
+
+    // Member Functions
+
+        //- Sample the flow on every fiber at t, compute the explicit
+        //  limits and check deltaT against them
+        void start
+        (
+            fiberChainMap& map,
+            const flowProviderModel& flow,
+            const fiberCore::HydrodynamicModel& hydro,
+            const fiberCore::TimeIntegrator& integrator,
+            const bendingModel& bending,
+            const contactModel& contact,
+            const scalar t,
+            const scalar dt
+        );
+
+        //- Check deltaT against the limits (again when it changed)
+        void checkTimeStep(const scalar dt);
+
+        //- After fiber f's step from t0 by dt with the stepper
+        void checkFiber
+        (
+            const fiberCore::FiberSet& fibers,
+            const int f,
+            const fiberCore::FiberStepper& stepper,
+            const scalar t0,
+            const scalar dt
+        );
+
+        //- The invariants of the cloud (a write): lengthOut is the length
+        //  that left through outlets since lengthStart was taken
+        void checkInvariants
+        (
+            const fiberCloud& cloud,
+            const UList<periodicTransform>& shifts,
+            const scalar lengthStart,
+            const scalar lengthOut
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
