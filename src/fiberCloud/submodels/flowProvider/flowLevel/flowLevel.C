@@ -6,6 +6,8 @@
 #include "flowLevel.H"
 #include "fvc.H"
 #include "IOdictionary.H"
+#include "flowFieldChecks.H"
+#include "OSspecific.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -19,6 +21,7 @@ Foam::flowLevel::flowLevel
 :
     UName_(UName),
     rho_(rho),
+    coeffs_(coeffs),
     twoPhase_(false)
 {
     time_.reset
@@ -49,6 +52,19 @@ Foam::flowLevel::flowLevel
         )
     );
     twoPhase_ = transportDict.found("phases");
+    if (twoPhase_)
+    {
+        const wordList phases(transportDict.get<wordList>("phases"));
+        if (phases.size() != 2)
+        {
+            FatalIOErrorInFunction(transportDict)
+                << "Keyword phases of the flow case's " << transportDict.name()
+                << " lists " << phases.size() << " phases " << phases
+                << ": a two-phase (interFoam) case names two, e.g."
+                << " phases (water air);" << exit(FatalIOError);
+        }
+        alpha1Name_ = "alpha." + phases[0];
+    }
 }
 
 
@@ -85,6 +101,23 @@ Foam::instantList Foam::flowLevel::times() const
 }
 
 
+Foam::wordList Foam::flowLevel::fieldNames() const
+{
+    // The files of the current time directory
+    const fileNameList files
+    (
+        readDir(time_->path()/time_->timeName(), fileName::FILE)
+    );
+    wordList names(files.size());
+    forAll(files, i)
+    {
+        names[i] = files[i].name();
+    }
+    Foam::sort(names);
+    return names;
+}
+
+
 void Foam::flowLevel::load(const instant& t)
 {
     // The interpolation model holds references: rebind after the reads
@@ -114,21 +147,60 @@ void Foam::flowLevel::load(const instant& t)
     }
     const fvMesh& fm = mesh_();
 
-    U_.reset
+    IOobject Uio
     (
-        new volVectorField
-        (
-            IOobject
-            (
-                UName_,
-                time_->timeName(),
-                fm,
-                IOobject::MUST_READ,
-                IOobject::NO_WRITE
-            ),
-            fm
-        )
+        UName_,
+        time_->timeName(),
+        fm,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
     );
+    if (!Uio.typeHeaderOk<volVectorField>(true))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "The flow case " << time_->path() << " has no velocity field "
+            << UName_ << " (keyword U, default U) at time "
+            << time_->timeName() << ": no file " << Uio.objectPath() << nl
+            << "Its files there: ";
+        const wordList names(fieldNames());
+        for (const word& n : names)
+        {
+            FatalIOError << n << ' ';
+        }
+        FatalIOError
+            << (names.empty() ? "none" : "") << nl
+            << "Name the velocity field with keyword U, or read another"
+            << " time of the flow case" << exit(FatalIOError);
+    }
+    U_.reset(new volVectorField(Uio, fm));
+
+    // Before any arithmetic on them (a NaN would stop the run by SIGFPE)
+    const string hint
+    (
+        "The flow case's result at time " + time_->timeName() + " is not"
+        " usable (a diverged or damaged run?): rerun the flow case, or"
+        " read another of its times (frozen: keyword time)"
+    );
+    flowFieldChecks::checkFinite(U_(), U_->objectPath(), hint);
+    if (twoPhase_)
+    {
+        // The mixture reads it (and clips it to [0, 1] at once): checked
+        // first from an unregistered copy
+        IOobject aio
+        (
+            alpha1Name_,
+            time_->timeName(),
+            fm,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        if (aio.typeHeaderOk<volScalarField>(true))
+        {
+            const volScalarField alpha1(aio, fm);
+            flowFieldChecks::checkFinite(alpha1, aio.objectPath(), hint);
+        }
+    }
     phi_.reset
     (
         new surfaceScalarField
@@ -156,6 +228,15 @@ void Foam::flowLevel::load(const instant& t)
         transport_.reset(new singlePhaseTransportModel(U_(), phi_()));
         eta_.reset(new volScalarField("eta", rho_*transport_->nu()));
     }
+    flowFieldChecks::checkFinite
+    (
+        eta_(),
+        time_->path()/time_->constant()/"transportProperties",
+        "The viscosity eta of the flow case at time " + time_->timeName()
+      + " (from the viscosity model of its transportProperties"
+      + (twoPhase_ ? string(" and " + alpha1Name_) : string())
+      + ") is not finite: check the model's coefficients"
+    );
     Omega_.reset(new volVectorField("Omega", 0.5*fvc::curl(U_())));
     interp_->update(U_(), Omega_(), eta_());
 }

@@ -13,6 +13,12 @@ Description
     and an interpolation model bound to them. load() reads another time
     into the same mesh.
 
+    Checked when read (flowFieldChecks.H), before any arithmetic on them:
+    U (a missing file stops with the fields that time has), alpha of the
+    first phase (two phases) and the viscosity eta must be finite; a NaN
+    or Inf stops the run with a FatalIOError naming the field, its file,
+    the count and the first cell.
+
     The viscosity comes from the case's constant/transportProperties:
     - single phase (singlePhaseTransportModel: Newtonian, BirdCarreau,
       CrossPowerLaw, ...; nu evaluated at the loaded U): eta = rho nu,
@@ -61,6 +67,12 @@ class flowLevel
         //- Matrix density [kg/m^3] (single phase)
         const scalar rho_;
 
+        //- The provider's coefficients (the interpolation; messages)
+        const dictionary& coeffs_;
+
+        //- Name of the first phase's volume fraction (two phases)
+        word alpha1Name_;
+
         //- Fields at the loaded time
         autoPtr<volVectorField> U_;
         autoPtr<surfaceScalarField> phi_;
@@ -81,7 +93,8 @@ public:
     // Constructors
 
         //- Open the case caseDir (the mesh of its first time or
-        //  constant), the interpolation selected from coeffs
+        //  constant), the interpolation selected from coeffs (kept by
+        //  reference: it must outlive the level)
         flowLevel
         (
             const fileName& caseDir,
@@ -99,6 +112,15 @@ public:
 
         //- The case's written times (without constant), in order
         instantList times() const;
+
+        //- The file names in the directory of the current time
+        wordList fieldNames() const;
+
+        //- The flow case's Time
+        const Time& time() const
+        {
+            return time_();
+        }
 
         //- Read the fields at time t (one of times())
         void load(const instant& t);

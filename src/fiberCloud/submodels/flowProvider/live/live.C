@@ -8,6 +8,7 @@
 #include "fvc.H"
 #include "singlePhaseTransportModel.H"
 #include "incompressibleTwoPhaseMixture.H"
+#include "flowFieldChecks.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -176,6 +177,18 @@ Foam::flowProviderModels::live::live
             << " transient solver; with fiberFoam use frozen or timeSeries"
             << exit(FatalIOError);
     }
+    // The solver's fields as it read them, before any arithmetic of ours
+    // (a NaN would stop the run by SIGFPE, naming nothing)
+    const volVectorField& U = mesh.lookupObject<volVectorField>(UName_);
+    flowFieldChecks::checkFinite
+    (
+        U,
+        U.objectPath(),
+        "The solver's field " + UName_ + " at time " + mesh.time().timeName()
+      + " is not usable (a damaged initial field, or the result of a"
+        " diverged run): correct the field, or restart from another time"
+    );
+
     // Validate the interpolation name now (the levels make their own)
     interpolationModel::New(coeffs_);
     sampler_.reset(new flowSampler(mesh, mesh));
@@ -192,6 +205,14 @@ Foam::flowProviderModels::live::live
                 IOobject::NO_READ, IOobject::NO_WRITE, false
             )
         ).ptr()
+    );
+    flowFieldChecks::checkFinite
+    (
+        etaPrev_(),
+        mesh.time().path()/mesh.time().constant()/"transportProperties",
+        "The viscosity of the solver's transport model at time "
+      + mesh.time().timeName() + " is not finite: check the coefficients of"
+        " its viscosity model (and alpha of a two-phase case)"
     );
     etaIndex_ = mesh.time().timeIndex();
     Info<< "        the solver's " << UName_ << " on its mesh ("

@@ -29,7 +29,9 @@ Description
     U.oldTime() and, as the transport model stores no old viscosity,
     the eta kept from the previous time index (made at construction),
     else eta of the current time. Outside a solver (fiberFoam) there is
-    no U to find: the model stops and names frozen and timeSeries.
+    no U to find: the model stops and names frozen and timeSeries. The
+    solver's U and eta at construction must be finite (a FatalIOError
+    names the field and the first bad cell).
 
 Usage
     \verbatim
