@@ -5,6 +5,9 @@
 
 #include "flowSampler.H"
 #include "periodicShifts.H"
+#include "fiberSegment.H"
+#include "Cloud.H"
+#include <cmath>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -128,6 +131,10 @@ Foam::label Foam::flowSampler::segmentCell(const int k) const
         if (celli < 0)
         {
             ++nOutside_;
+            if (maxShare_ < 1 && !sameMesh_ && inFiberMesh(pc))
+            {
+                segUncovered_[k] = 1;
+            }
             celli = search_.findNearestCell(pc, -1);
         }
     }
@@ -149,15 +156,84 @@ Foam::label Foam::flowSampler::segmentCell(const int k) const
 }
 
 
+bool Foam::flowSampler::inFiberMesh(const point& pt) const
+{
+    return fiberMesh_.findCell(pt) >= 0;
+}
+
+
+void Foam::flowSampler::startStep() const
+{
+    const label ti = fiberMesh_.time().timeIndex();
+    if (ti == stepIndex_)
+    {
+        return;
+    }
+    // The last step is complete: its share exactly
+    if (nStep_ > 0 && nStepUncovered_ > maxShare_*nStep_)
+    {
+        stopUncovered(nStepUncovered_, nStep_, true);
+    }
+    nPrevStep_ = nStep_;
+    nStep_ = 0;
+    nStepUncovered_ = 0;
+    stepIndex_ = ti;
+    stepTime_ = fiberMesh_.time().timeName();
+}
+
+
+void Foam::flowSampler::uncovered() const
+{
+    ++nStepUncovered_;
+    // At once when the previous step's count is exceeded
+    if (nPrevStep_ > 0 && nStepUncovered_ > maxShare_*nPrevStep_)
+    {
+        stopUncovered(nStepUncovered_, nPrevStep_, false);
+    }
+}
+
+
+void Foam::flowSampler::stopUncovered
+(
+    const label nU,
+    const label n,
+    const bool done
+) const
+{
+    const Time& rt = fiberMesh_.time();
+    FatalErrorInFunction
+        << "In the fibers' step to time "
+        << (done ? stepTime_ : rt.timeName())
+        << ": " << nU << " flow samples lie in the fiber case's mesh but"
+        << " outside the flow mesh of " << source_.c_str() << ", "
+        << std::round(1000.0*nU/n)/10 << " % of " << n << " samples ("
+        << (done ? "that step's" : "the previous step's") << " count),"
+        << " more than the " << 100*maxShare_ << " % allowed ("
+        << shareKeyword_.c_str() << ")." << nl
+        << "The fibers have moved where the flow case has no flow (its mesh,"
+        << " bounding box " << flowMesh_.bounds() << ", does not cover the"
+        << " fiber case's, " << fiberMesh_.bounds() << "): there they get"
+        << " the nearest cell's values. Read a flow case that covers the"
+        << " fibers' path, or shorten endTime" << exit(FatalError);
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::flowSampler::flowSampler
 (
     const fvMesh& flowMesh,
-    const fvMesh& fiberMesh
+    const fvMesh& fiberMesh,
+    const scalar maxOutsideShare,
+    const string& source,
+    const string& shareKeyword
 )
 :
     flowMesh_(flowMesh),
+    fiberMesh_(fiberMesh),
+    maxShare_(maxOutsideShare),
+    source_(source),
+    shareKeyword_(shareKeyword),
     search_(flowMesh),
     shifts_(periodicTransforms(flowMesh)),
     sameMesh_(&flowMesh == &fiberMesh),
@@ -166,7 +242,11 @@ Foam::flowSampler::flowSampler
     p_(nullptr),
     l_(nullptr),
     nSeg_(0),
-    nOutside_(0)
+    nOutside_(0),
+    stepIndex_(-1),
+    nStep_(0),
+    nStepUncovered_(0),
+    nPrevStep_(0)
 {
     if (!sameMesh_ && flowMesh.nCells() == fiberMesh.nCells())
     {
@@ -178,6 +258,78 @@ Foam::flowSampler::flowSampler
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::flowSampler::checkCoverage(const dictionary& coeffs) const
+{
+    if (sameMesh_)
+    {
+        return;
+    }
+    const boundBox& flowBox = flowMesh_.bounds();
+    const boundBox& fiberBox = fiberMesh_.bounds();
+    if (!flowBox.overlaps(fiberBox))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "The flow mesh of " << source_.c_str() << " (keyword case), bounding"
+            << " box " << flowBox << ", and the fiber case's mesh, bounding"
+            << " box " << fiberBox << ", do not overlap: the fibers would"
+            << " see no flow at all." << nl
+            << "Read the flow case the fibers were seeded for (keyword"
+            << " case), or bring the meshes to the same place and units"
+            << " (blockMesh scale, transformPoints)" << exit(FatalIOError);
+    }
+    if (maxShare_ >= 1)
+    {
+        return;
+    }
+
+    // The segment centres of the fiber case's clouds (read by now)
+    label n = 0;
+    label nOut = 0;
+    point firstOut(Zero);
+    const HashTable<const Cloud<fiberSegment>*> clouds
+    (
+        fiberMesh_.lookupClass<Cloud<fiberSegment>>()
+    );
+    forAllConstIters(clouds, iter)
+    {
+        for (const fiberSegment& seg : *iter())
+        {
+            ++n;
+            const point pt(seg.position());
+            point at;
+            label xf;
+            if (locate(pt, -1, at, xf) < 0)
+            {
+                if (!nOut)
+                {
+                    firstOut = pt;
+                }
+                ++nOut;
+            }
+        }
+    }
+    if (nOut > maxShare_*n)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << nOut << " of the " << n << " fiber segments ("
+            << std::round(1000.0*nOut/n)/10 << " %) have their centres outside the"
+            << " flow mesh"
+            << " of " << source_.c_str() << " (keyword case), more than the "
+            << 100*maxShare_ << " % allowed (" << shareKeyword_.c_str() << "); the"
+            << " first at " << firstOut << "." << nl
+            << "The flow mesh, bounding box " << flowBox << ", does not cover"
+            << " the fiber case's, " << fiberBox << ": read the flow case the"
+            << " fibers were seeded for, or seed them where the flow case has"
+            << " its flow" << exit(FatalIOError);
+    }
+    if (nOut)
+    {
+        Info<< "        " << nOut << " of " << n << " segment centres lie"
+            << " outside the flow mesh" << endl;
+    }
+}
+
 
 void Foam::flowSampler::setFiber
 (
@@ -194,6 +346,7 @@ void Foam::flowSampler::setFiber
     l_ = l;
     segCell_.assign(nSeg_, -2);
     segShift_.assign(nSeg_, -1);
+    segUncovered_.assign(nSeg_, 0);
     seed_ = (sameMesh_ && nSeg_) ? cells[0] : -1;
 }
 
@@ -208,6 +361,14 @@ void Foam::flowSampler::sample
     fiberCore::FlowSample* out
 ) const
 {
+    // Coverage counts (another mesh only)
+    const bool counting = maxShare_ < 1 && !sameMesh_;
+    if (counting)
+    {
+        startStep();
+        nStep_ += n;
+    }
+
     fiberCore::FlowSample sb;
     label hint = seed_;
     int k = 0;
@@ -234,6 +395,10 @@ void Foam::flowSampler::sample
             celli = segmentCell(k);
             xf = segShift_[k];
             at = image(pt, xf);
+            if (counting && segUncovered_[k])
+            {
+                uncovered();
+            }
         }
         else
         {
@@ -294,6 +459,10 @@ void Foam::flowSampler::sample
             {
                 // Outside the domain: nearest cell centre value
                 ++nOutside_;
+                if (counting && inFiberMesh(pt))
+                {
+                    uncovered();
+                }
                 const label nearest = search_.findNearestCell(pt, -1);
                 a.cellValue(nearest, s);
                 if (b)

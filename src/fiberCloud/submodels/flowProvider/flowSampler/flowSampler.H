@@ -38,6 +38,24 @@ Description
     the flow mesh (same cell count and cell centres to 1e-9 of the domain
     size); on another mesh every location is an octree search.
 
+    Coverage (another mesh only: on the fiber case's own mesh a point
+    outside is a fiber beyond an outlet or a wall, which the cloud
+    handles): a sample point that lies in the fiber case's mesh but
+    outside the flow mesh is a point where the fibers move and the flow
+    case has no flow (it gets the nearest cell's values). Points outside
+    both meshes (fibers leaving through outlets, parked beyond walls) do
+    not count, nor do points in a sliver where the two discretisations of
+    a curved wall differ beyond a share of maxOutsideShare. checkCoverage
+    (at start-up) stops with a FatalIOError when the bounding boxes do not
+    overlap or when more than maxOutsideShare of the cloud's segment
+    centres lie outside the flow mesh; during the run a step whose
+    uncovered samples exceed maxOutsideShare of the step's samples stops
+    the run (FatalError naming the time, the share and the flow case): at
+    once when they exceed that share of the previous step's sample count,
+    else at the start of the next step, when the step's count is known.
+    The default share, 0.5, is where most of what the fibers see is not
+    the flow case's flow: the result is no longer a result of that flow.
+
 SourceFiles
     flowSampler.C
 
@@ -67,6 +85,17 @@ class flowSampler
 
         const fvMesh& flowMesh_;
 
+        //- The fiber case's mesh
+        const fvMesh& fiberMesh_;
+
+        //- Largest share of a step's samples in the fiber case's mesh
+        //  and outside the flow mesh (1: no check)
+        const scalar maxShare_;
+
+        //- The flow's source and the share's keyword, for messages
+        const string source_;
+        const string shareKeyword_;
+
         //- Point location on the flow mesh
         meshSearch search_;
 
@@ -92,8 +121,23 @@ class flowSampler
         mutable std::vector<label> segCell_;
         mutable std::vector<label> segShift_;
 
+        //- Per segment (cellCentreGradient): its centre lies in the
+        //  fiber case's mesh and outside the flow mesh
+        mutable std::vector<char> segUncovered_;
+
         //- Sample points found outside the flow domain
         mutable label nOutside_;
+
+        //- The current step (fiber case's time index), its samples and
+        //  those in the fiber case's mesh outside the flow mesh; the
+        //  previous step's sample count
+        mutable label stepIndex_;
+        mutable label nStep_;
+        mutable label nStepUncovered_;
+        mutable label nPrevStep_;
+
+        //- The time name at the end of the current step
+        mutable word stepTime_;
 
 
     // Private Member Functions
@@ -121,13 +165,35 @@ class flowSampler
         //- The flow cell of segment k (located on first use)
         label segmentCell(const int k) const;
 
+        //- Point pt (outside the flow mesh) lies in the fiber case's mesh
+        bool inFiberMesh(const point& pt) const;
+
+        //- Start the counts of a new step (checking the last one's)
+        void startStep() const;
+
+        //- Count one uncovered sample (may stop the run)
+        void uncovered() const;
+
+        //- Stop: the step's uncovered samples nU of n
+        void stopUncovered(const label nU, const label n, const bool done)
+            const;
+
 
 public:
 
     // Constructors
 
-        //- Construct on the flow mesh, for fibers on the fiber mesh
-        flowSampler(const fvMesh& flowMesh, const fvMesh& fiberMesh);
+        //- Construct on the flow mesh, for fibers on the fiber mesh;
+        //  coverage checks with maxOutsideShare < 1 on another mesh
+        //  (source names the flow in messages, shareKeyword the keyword)
+        flowSampler
+        (
+            const fvMesh& flowMesh,
+            const fvMesh& fiberMesh,
+            const scalar maxOutsideShare = 1,
+            const string& source = string(),
+            const string& shareKeyword = string()
+        );
 
 
     // Member Functions
@@ -141,6 +207,12 @@ public:
         {
             return nOutside_;
         }
+
+        //- At start-up (another mesh): stop with a FatalIOError (coeffs:
+        //  the provider's, keyword case) when the meshes' bounding boxes
+        //  do not overlap or more than maxOutsideShare of the segment
+        //  centres of the fiber case's clouds lie outside the flow mesh
+        void checkCoverage(const dictionary& coeffs) const;
 
         //- The fiber of the next sample() calls: the cells of its segments
         //  (fiber case mesh), hinges x[0..N], directions and lengths

@@ -9,8 +9,15 @@ Description
     The part that the mesh-based flow providers (frozen, timeSeries, live)
     share: a flowSampler that locates sample points on the flow mesh, and
     the fiber and outside-point bookkeeping forwarded to it. A derived
-    provider makes sampler_ in its constructor and clears it in its
-    destructor before the mesh it points into.
+    provider makes sampler_ in its constructor (makeSampler) and clears it
+    in its destructor before the mesh it points into.
+
+    Coverage of a separate flow case (frozen, timeSeries: see
+    flowSampler): the meshes' bounding boxes must overlap, and at most
+    maxOutsideShare (optional keyword of the \<model\>Coeffs, default
+    0.5, 1 turns the check off) of the segment centres at start-up and of
+    the samples of a step may lie in the fiber case's mesh and outside
+    the flow mesh.
 
 \*---------------------------------------------------------------------------*/
 
@@ -19,6 +26,7 @@ Description
 
 #include "flowProviderModel.H"
 #include "flowSampler.H"
+#include "checkedScalarEntry.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -39,6 +47,28 @@ protected:
 
     //- Point location on the flow mesh
     autoPtr<flowSampler> sampler_;
+
+    //- Make sampler_ on flowMesh (of the flow case caseDir) and check
+    //  that it covers the fibers
+    void makeSampler(const fvMesh& flowMesh, const fileName& caseDir)
+    {
+        const scalar share = checkedScalarEntry::getOrDefault
+        (
+            coeffs_, "maxOutsideShare", 0.5, checkedScalarEntry::fraction(),
+            "the largest share of the fiber segments and of a step's flow"
+            " samples that may lie in the fiber case's mesh but outside the"
+            " flow mesh (1: no check)"
+        );
+        sampler_.reset
+        (
+            new flowSampler
+            (
+                flowMesh, mesh_, share, "the flow case " + caseDir,
+                "keyword maxOutsideShare of " + coeffs_.name()
+            )
+        );
+        sampler_->checkCoverage(coeffs_);
+    }
 
 
 public:

@@ -19,6 +19,29 @@ namespace flowProviderModels
 }
 
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+    //- The names of written times, for messages (at most 12 listed)
+    std::string timeNames(const Foam::instantList& times)
+    {
+        const Foam::label n = times.size();
+        std::string s;
+        for (Foam::label i = 0; i < n; ++i)
+        {
+            if (n > 12 && i == 6)
+            {
+                s += " ...";
+                i = n - 6;
+            }
+            s += (s.empty() ? "" : " ") + times[i].name();
+        }
+        return s.empty() ? std::string("none") : s;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
 Foam::fileName Foam::flowProviderModels::flowCaseDir
@@ -27,18 +50,37 @@ Foam::fileName Foam::flowProviderModels::flowCaseDir
     const fvMesh& fiberMesh
 )
 {
-    fileName dir(coeffs.get<fileName>("case"));
+    const fileName& here = fiberMesh.time().globalPath();
+    if (!coeffs.found("case", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Keyword case missing in " << coeffs.name() << ": the"
+            << " directory of the flow case (absolute, or relative to the"
+            << " fiber case " << here << "), e.g. case \"../flow\";"
+            << exit(FatalIOError);
+    }
+    fileName dir(coeffs.get<fileName>("case", keyType::LITERAL));
     dir.expand();
     if (!dir.isAbsolute())
     {
-        dir = fiberMesh.time().globalPath()/dir;
+        dir = here/dir;
     }
     dir.clean();
+    if (!isDir(dir))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "The flow case " << dir << " (keyword case) does not exist."
+            << nl << "A relative path is taken from the fiber case " << here
+            << "; run the flow case first, or correct the path"
+            << exit(FatalIOError);
+    }
     if (!isFile(dir/"system"/"controlDict"))
     {
         FatalIOErrorInFunction(coeffs)
             << "The flow case " << dir << " (keyword case) has no"
-            << " system/controlDict" << exit(FatalIOError);
+            << " system/controlDict: it is not an OpenFOAM case directory."
+            << nl << "A relative path is taken from the fiber case " << here
+            << exit(FatalIOError);
     }
     return dir;
 }
@@ -55,10 +97,17 @@ Foam::instant Foam::flowProviderModels::frozen::flowTime
     {
         FatalIOErrorInFunction(coeffs_)
             << "The flow case " << caseDir_ << " has no time directories"
-            << " (keyword case)" << exit(FatalIOError);
+            << " (keyword case): run its solver first" << exit(FatalIOError);
+    }
+    if (!coeffs_.found("time", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Keyword time missing in " << coeffs_.name() << ": latestTime"
+            << " or one of the flow case's times: " << timeNames(times).c_str()
+            << exit(FatalIOError);
     }
 
-    ITstream& is = coeffs_.lookup("time");
+    ITstream& is = coeffs_.lookup("time", keyType::LITERAL);
     const token tok(is);
     if (tok.isWord() && tok.wordToken() == "latestTime")
     {
@@ -78,11 +127,13 @@ Foam::instant Foam::flowProviderModels::frozen::flowTime
         FatalIOErrorInFunction(coeffs_)
             << "Time " << value << " (keyword time) is not a time of"
             << " the flow case " << caseDir_ << nl
-            << "Its times: " << times << exit(FatalIOError);
+            << "Its times: " << timeNames(times).c_str() << exit(FatalIOError);
     }
     FatalIOErrorInFunction(coeffs_)
         << "Keyword time: expected latestTime or a time value, found "
-        << tok.info() << exit(FatalIOError);
+        << tok.info() << nl << "The flow case's times: "
+        << timeNames(times).c_str()
+        << exit(FatalIOError);
     return times.last();
 }
 
@@ -105,7 +156,7 @@ Foam::flowProviderModels::frozen::frozen
     Info<< "        case " << caseDir_ << ", time " << t.name()
         << ", field " << UName << endl;
     level_->load(t);
-    sampler_.reset(new flowSampler(level_->mesh(), mesh));
+    makeSampler(level_->mesh(), caseDir_);
 
     const volScalarField& eta = level_->eta();
     Info<< "        flow mesh " << level_->mesh().nCells() << " cells, "

@@ -30,6 +30,7 @@ Usage
             time          latestTime;     // or a time value, e.g. 500
             U             U;              // optional, field name
             interpolation cellPoint;      // optional: cellCentreGradient
+            maxOutsideShare 0.5;          // optional, see below
         }
     }
     \endverbatim
@@ -40,7 +41,17 @@ Usage
         time     | latestTime or a time of the flow case | yes     |
         U        | name of the velocity field            | no      | U
         interpolation | cellPoint or cellCentreGradient  | no      | cellPoint
+        maxOutsideShare | largest share of segments / samples in the fiber mesh outside the flow mesh, (0, 1] | no | 0.5
     \endtable
+
+    Checked at start-up: the case directory and its system/controlDict,
+    the time, the field U (a missing file lists the files of that time),
+    U and the viscosity finite (flowLevel), and, on a mesh other than the
+    fiber case's, that the flow mesh covers the fibers (the bounding boxes
+    overlap, at most maxOutsideShare of the segment centres outside it);
+    during the run, at most maxOutsideShare of a step's samples in the
+    fiber case's mesh outside the flow mesh (see flowSampler.H). Each
+    failure stops the run with a message naming the keyword.
 
 SourceFiles
     frozen.C

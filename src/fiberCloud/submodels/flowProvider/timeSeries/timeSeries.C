@@ -71,9 +71,44 @@ Foam::flowProviderModels::timeSeries::timeSeries
         << times_.size() << " times " << times_.first().name() << " .. "
         << times_.last().name() << endl;
 
+    // The fiber run must lie within the written times: found at start-up,
+    // not when the run gets there (and stops without its final write)
+    const Time& rt = mesh.time();
+    const scalar tol =
+        1e-9*max(mag(times_.last().value() - times_.first().value()), 1);
+    const fileName controlDict(rt.controlDict().name());
+    if (rt.value() < times_.first().value() - tol)
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "The fiber case starts at time " << rt.timeName()
+            << ", before the first written time " << times_.first().name()
+            << " of the flow case " << caseDir_ << " (timeSeries, keyword"
+            << " case): outside the written times " << times_.first().name()
+            << " .. " << times_.last().name() << "." << nl
+            << "Set startTime in " << controlDict << " to a time within"
+            << " them" << exit(FatalIOError);
+    }
+    if
+    (
+        rt.stopAt() == Time::saEndTime
+     && rt.endTime().value() > times_.last().value() + tol
+    )
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "The fiber case's endTime " << rt.endTime().value()
+            << " lies outside the written times " << times_.first().name()
+            << " .. " << times_.last().name() << " of the flow case "
+            << caseDir_ << " (timeSeries, keyword case): after the last"
+            << " one, " << times_.last().name() << ", the run would stop,"
+            << " without its final write." << nl
+            << "Set endTime in " << controlDict << " to at most "
+            << times_.last().name() << ", or run the flow case on to "
+            << rt.endTime().value() << exit(FatalIOError);
+    }
+
     // The mesh of the first level locates the points
     level(0, -1);
-    sampler_.reset(new flowSampler(level_[0]->mesh(), mesh));
+    makeSampler(level_[0]->mesh(), caseDir_);
     Info<< "        flow mesh " << level_[0]->mesh().nCells() << " cells, "
         << (sampler_->sameMesh() ? "the fiber case's mesh"
             : "not the fiber case's mesh (octree search)")

@@ -18,10 +18,13 @@ Description
     flowLevel (U, Omega = curl(U)/2, eta: single phase rho nu, or
     interFoam's mixture mu at that time's alpha).
 
-    The fiber run's times are the flow case's times (the fiber case's
-    startTime and endTime must lie within the written times); a time
-    outside them stops the run. The mesh must be static (it is read once
-    per level).
+    The fiber run's times are the flow case's times: the fiber case's
+    start time and (stopAt endTime) endTime must lie within the written
+    times, checked at start-up (FatalIOError naming both times and the
+    controlDict to change); a time outside them during the run stops it
+    too. Each time's U and viscosity are checked (finite) when that time
+    is read; the coverage checks are frozen's (maxOutsideShare). The mesh
+    must be static (it is read once per level).
 
 Usage
     \verbatim
@@ -33,6 +36,7 @@ Usage
             case          "../transient";   // relative to this case
             U             U;                // optional
             interpolation cellPoint;        // optional: cellCentreGradient
+            maxOutsideShare 0.5;            // optional, see frozen.H
         }
     }
     \endverbatim
@@ -42,6 +46,7 @@ Usage
         case     | flow case directory (absolute or relative to the fiber case) | yes |
         U        | name of the velocity field            | no      | U
         interpolation | cellPoint or cellCentreGradient  | no      | cellPoint
+        maxOutsideShare | see frozen.H                    | no      | 0.5
     \endtable
 
 SourceFiles
