@@ -6,6 +6,7 @@
 #include "analytic.H"
 #include "addToRunTimeSelectionTable.H"
 #include "MinMax.H"
+#include "checkedScalarEntry.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -39,31 +40,73 @@ Foam::flowProviderModels::analytic::analytic
 :
     flowProviderModel(dict, typeName, mesh, rho)
 {
-    const word flow(coeffs_.get<word>("flow"));
-    const scalar nu(coeffs_.getCheck<scalar>("nu", scalarMinMax::ge(0)));
+    static const char* const flows =
+        "(simpleShear planarExtension uniform rigidRotation)";
+    if (!coeffs_.found("flow", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Keyword flow missing in " << coeffs_.name() << ": one of "
+            << flows << exit(FatalIOError);
+    }
+    const word flow(coeffs_.get<word>("flow", keyType::LITERAL));
+    // eta = rho nu > 0: a vanishing viscosity makes the chain system
+    // singular
+    const scalar nu
+    (
+        checkedScalarEntry::get
+        (
+            coeffs_, "nu", checkedScalarEntry::positive(),
+            "the matrix's kinematic viscosity [m^2/s] (eta = rho nu)"
+        )
+    );
     const scalar eta = rho_*nu;
+
+    // A flow's own parameter, with what it is when missing
+    auto need = [&](const word& key, const char* what)
+    {
+        if (!coeffs_.found(key, keyType::LITERAL))
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "Keyword '" << key << "' missing in " << coeffs_.name()
+                << ": flow " << flow << " needs " << key << ", " << what
+                << exit(FatalIOError);
+        }
+        return key;
+    };
 
     if (flow == "simpleShear")
     {
-        const scalar gdot(coeffs_.get<scalar>("shearRate"));
+        const scalar gdot(coeffs_.get<scalar>
+        (
+            need("shearRate", "the shear rate [1/s]: u = (shearRate y, 0, 0)")
+        ));
         flow_.reset(new fiberCore::SimpleShearFlow(gdot, eta));
         Info<< "        simpleShear, shearRate " << gdot;
     }
     else if (flow == "planarExtension")
     {
-        const scalar rate(coeffs_.get<scalar>("rate"));
+        const scalar rate(coeffs_.get<scalar>
+        (
+            need("rate", "the extension rate [1/s]: u = rate (x, -y, 0)")
+        ));
         flow_.reset(new fiberCore::PlanarExtensionFlow(rate, eta));
         Info<< "        planarExtension, rate " << rate;
     }
     else if (flow == "uniform")
     {
-        const vector U(coeffs_.get<vector>("U"));
+        const vector U(coeffs_.get<vector>
+        (
+            need("U", "the velocity [m/s], a vector, e.g. U (0.1 0 0);")
+        ));
         flow_.reset(new fiberCore::UniformFlow(toEigen(U), eta));
         Info<< "        uniform, U " << U;
     }
     else if (flow == "rigidRotation")
     {
-        const vector Omega(coeffs_.get<vector>("Omega"));
+        const vector Omega(coeffs_.get<vector>
+        (
+            need("Omega", "the angular velocity [rad/s], a vector, e.g. Omega (0 0 1);")
+        ));
         const vector origin
         (
             coeffs_.getOrDefault<vector>("origin", Zero)
@@ -82,8 +125,7 @@ Foam::flowProviderModels::analytic::analytic
     {
         FatalIOErrorInFunction(coeffs_)
             << "Unknown analytic flow " << flow << " for keyword flow" << nl
-            << nl << "Valid flows :" << nl
-            << "(simpleShear planarExtension uniform rigidRotation)" << nl
+            << nl << "Valid flows :" << nl << flows << nl
             << exit(FatalIOError);
     }
     Info<< ", nu " << nu << " (eta = rho nu = " << eta << " Pa s)" << endl;

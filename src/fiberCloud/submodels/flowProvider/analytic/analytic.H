@@ -37,7 +37,7 @@ Usage
     \table
         Property  | Description                        | Required | Default
         flow      | simpleShear planarExtension uniform rigidRotation | yes |
-        nu        | kinematic viscosity [m^2/s]        | yes      |
+        nu        | kinematic viscosity [m^2/s], > 0   | yes      |
         shearRate | simpleShear: gdot [1/s]            | yes      |
         rate      | planarExtension: rate [1/s]        | yes      |
         U         | uniform: velocity [m/s]            | yes      |

@@ -70,6 +70,16 @@ protected:
     const scalar rho_;
 
 
+    // Protected Member Functions
+
+        //- The \<type\>Coeffs sub-dictionary of dict (stops when absent)
+        static const dictionary& coeffsDict
+        (
+            const dictionary& dict,
+            const word& type
+        );
+
+
 public:
 
     //- Runtime type information
