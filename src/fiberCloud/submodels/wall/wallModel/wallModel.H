@@ -20,7 +20,11 @@ Usage
         model       wallPatches;        // none | wallPlanes | wallPatches
     }
     \endverbatim
-    A missing "wall" dictionary means "none".
+    A missing "wall" dictionary means "none"; a "wall" dictionary without
+    a model stops (it would otherwise run without walls). The patches of a
+    model (selectPatches) must each match a patch or patch group: an entry
+    that matches none stops with the mesh's wall patches (OpenFOAM's
+    patchSet only warns, and the run would go on without that wall).
 
 SourceFiles
     wallModel.C
@@ -78,6 +82,19 @@ public:
         //- Select from the "wall" sub-dictionary of dict (absent:
         //  "none")
         static autoPtr<wallModel> New(const dictionary& dict, const polyMesh& mesh);
+
+
+    // Static Member Functions
+
+        //- The patches of keyword patches of coeffs (names, groups or
+        //  regular expressions; every one must match), default: every
+        //  wall patch. An entry that matches nothing stops with a
+        //  FatalIOError naming it and the mesh's wall patches
+        static labelList selectPatches
+        (
+            const dictionary& coeffs,
+            const polyMesh& mesh
+        );
 
 
     //- Destructor

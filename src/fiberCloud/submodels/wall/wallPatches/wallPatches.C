@@ -6,6 +6,7 @@
 #include "wallPatches.H"
 #include "addToRunTimeSelectionTable.H"
 #include "MinMax.H"
+#include "checkedScalarEntry.H"
 #include "wallPolyPatch.H"
 #include "wordRes.H"
 #include "Map.H"
@@ -35,32 +36,16 @@ Foam::wallModels::wallPatches::wallPatches
     wallModel(dict, typeName),
     cellSize_
     (
-        coeffs_.getCheckOrDefault<scalar>("cellSize", 0, scalarMinMax::ge(0))
+        checkedScalarEntry::getOrDefault
+        (
+            coeffs_, "cellSize", 0, checkedScalarEntry::nonNegative(),
+            "the edge of the wall search grid's cells [m] (0: the longest"
+            " segment plus twice the contact cut-off)"
+        )
     )
 {
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
-    labelList ids;
-    if (coeffs_.found("patches"))
-    {
-        ids = pbm.patchSet(coeffs_.get<wordRes>("patches")).sortedToc();
-        if (ids.empty())
-        {
-            FatalIOErrorInFunction(coeffs_)
-                << "patches " << coeffs_.get<wordRes>("patches")
-                << " match no patch of the mesh (patches: "
-                << pbm.names() << ")" << exit(FatalIOError);
-        }
-    }
-    else
-    {
-        forAll(pbm, patchi)
-        {
-            if (isA<wallPolyPatch>(pbm[patchi]))
-            {
-                ids.append(patchi);
-            }
-        }
-    }
+    const labelList ids(selectPatches(coeffs_, mesh));
 
     // Mesh point label -> triangle point: patches that meet share their
     // edge points, so an edge between two patches has both triangles

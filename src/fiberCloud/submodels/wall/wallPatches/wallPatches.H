@@ -42,8 +42,8 @@ Usage
 
     \table
         Property | Description                            | Required | Default
-        patches  | patch names or regular expressions     | no  | all wall patches
-        cellSize | grid cell edge [m] (cost only)         | no  | l_max + 2 (1 + hCut) a_max
+        patches  | patch names, groups or regular expressions, each matching a patch | no  | all wall patches
+        cellSize | grid cell edge [m] (cost only), >= 0 (0: default) | no  | l_max + 2 (1 + hCut) a_max
     \endtable
 
 SourceFiles

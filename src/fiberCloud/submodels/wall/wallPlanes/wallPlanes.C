@@ -6,6 +6,7 @@
 #include "wallPlanes.H"
 #include "addToRunTimeSelectionTable.H"
 #include "MinMax.H"
+#include "checkedScalarEntry.H"
 #include "wallPolyPatch.H"
 #include "SubField.H"
 #include "DynamicList.H"
@@ -30,25 +31,15 @@ Foam::wallModels::wallPlanes::wallPlanes(const dictionary& dict, const polyMesh&
     wallModel(dict, typeName)
 {
     const scalar tol =
-        coeffs_.getCheckOrDefault<scalar>("planarTol", 1e-8, scalarMinMax::ge(0))
+        checkedScalarEntry::getOrDefault
+        (
+            coeffs_, "planarTol", 1e-8, checkedScalarEntry::nonNegative(),
+            "the distance, relative to the mesh's size, within which wall"
+            " faces are one plane"
+        )
        *mag(mesh.bounds().span());
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
-
-    labelList ids;
-    if (coeffs_.found("patches"))
-    {
-        ids = pbm.patchSet(coeffs_.get<wordRes>("patches")).sortedToc();
-    }
-    else
-    {
-        forAll(pbm, patchi)
-        {
-            if (isA<wallPolyPatch>(pbm[patchi]))
-            {
-                ids.append(patchi);
-            }
-        }
-    }
+    const labelList ids(selectPatches(coeffs_, mesh));
 
     for (const label patchi : ids)
     {

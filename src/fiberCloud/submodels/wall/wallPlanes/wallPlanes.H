@@ -36,8 +36,8 @@ Usage
 
     \table
         Property  | Description                               | Required | Default
-        patches   | patch names or regular expressions        | no       | all wall patches
-        planarTol | plane offset tolerance, relative to the mesh | no    | 1e-8
+        patches   | patch names, groups or regular expressions, each matching a patch | no | all wall patches
+        planarTol | plane offset tolerance, relative to the mesh, >= 0 | no | 1e-8
     \endtable
 
 SourceFiles
