@@ -23,6 +23,9 @@ Description
     (fiberCloud.H). Not in this build: parallel runs ("-parallel" stops
     with a message saying so).
 
+    A start time without fibers (no lagrangian/fiberCloud, or an empty
+    one) stops with a message naming fiberSeed.
+
 Usage
     fiberFoam [-case dir]
 
@@ -62,7 +65,38 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
 
-    fiberCloud fibers(mesh, fiberCloud::defaultName, true, true);
+    // No cloud: stop before reading the flow (a run of "0 fibers" would
+    // write time directories of nothing)
+    const word cloudName(fiberCloud::defaultName);
+    const fileName cloudDir
+    (
+        runTime.path()/runTime.timeName()/cloud::prefix/cloudName
+    );
+    if (!isDir(cloudDir))
+    {
+        FatalErrorInFunction
+            << "No fibers at the start time " << runTime.timeName()
+            << " of the case " << runTime.path() << ": no cloud directory "
+            << cloudDir << nl
+            << "    Put fibers into the case with fiberSeed"
+            << " (system/fiberSeedDict), or start from a time that has them"
+            << " (startFrom, startTime in system/controlDict)"
+            << exit(FatalError);
+    }
+
+    fiberCloud fibers(mesh, cloudName, true, true);
+
+    if (fibers.nFibers() == 0)
+    {
+        FatalErrorInFunction
+            << "No fibers at the start time " << runTime.timeName()
+            << " of the case " << runTime.path() << ": the cloud "
+            << cloudDir << " holds no segments" << nl
+            << "    Put fibers into the case with fiberSeed"
+            << " (system/fiberSeedDict), or start from a time that has them"
+            << " (startFrom, startTime in system/controlDict)"
+            << exit(FatalError);
+    }
 
     Info<< "fiberCloud " << fibers.name() << ": "
         << fibers.nFibers() << " fibers, "

@@ -53,6 +53,24 @@ Foam::functionObjects::fiberCloudFunctionObject::fiberCloudFunctionObject
 {
     // FatalIOError, not FatalError: functionObjectList turns a FatalError
     // of a construction into a warning and runs the solver without us
+    if (Pstream::parRun())
+    {
+        // Before the cloud is read: each processor would step the pieces
+        // of the fibers it holds, and the first fiber across processors
+        // would stop the run later with a misleading "missing or repeated
+        // segment"
+        FatalIOErrorInFunction(dict)
+            << "Function object " << name << " (type fiberCloud) does not run"
+            << " in parallel yet: the segments of a fiber are solved"
+            << " together and the gather of fibers across processors is not"
+            << " built." << nl
+            << "Run " << runTime.controlDict().getOrDefault<word>
+               ("application", "the solver")
+            << " serially on the undecomposed case (without -parallel), or"
+            << " remove the function object from this run"
+            << exit(FatalIOError);
+    }
+
     const dictionary& ddt = mesh_.schemesDict().subDict("ddtSchemes");
     for (const word key : {"default", "ddt(U)"})
     {
@@ -144,6 +162,18 @@ Foam::functionObjects::fiberCloudFunctionObject::fiberCloudFunctionObject
         }
         Info<< nl << endl;
     }
+    if (cloud_->nFibers() == 0)
+    {
+        WarningInFunction
+            << "Function object " << name << " (type fiberCloud): no fibers"
+            << " at time " << runTime.timeName() << " (cloud "
+            << runTime.path()/runTime.timeName()/cloud::prefix/cloudName
+            << "): the solver runs without fibers." << nl
+            << "    Put fibers into the flow case with fiberSeed"
+            << " (system/fiberSeedDict), or remove the function object"
+            << endl;
+    }
+
     // Written by write(), after the step: the solver writes its time
     // before the function objects run
     cloud_->writeOpt() = IOobject::NO_WRITE;

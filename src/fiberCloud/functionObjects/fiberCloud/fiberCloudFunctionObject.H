@@ -41,7 +41,9 @@ Description
     A steady solver (simpleFoam: ddtSchemes default steadyState) has no
     time to advance fibers in: construction stops with a FatalIOError that
     names fiberFoam with flowProvider frozen on the converged result.
-    Serial runs only (the chains are gathered on one processor).
+    Serial runs only (the chains are gathered on one processor): in a
+    parallel run construction stops with a FatalIOError saying so. A start
+    time without fibers gives a warning (the solver runs on).
 
 Usage
     system/controlDict of the flow case:
