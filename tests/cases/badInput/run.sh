@@ -180,6 +180,10 @@ bad  flowCaseMissing     'frozen noSuchCase' \
      'noSuchCase.* does not exist' 'keyword case' 'relative path is taken from the fiber case'
 bad  flowCaseNotACase    'mkdir notACase; frozen notACase' \
      'no system/controlDict' 'keyword case' 'not an OpenFOAM case'
+bad  flowMeshMissing     'cp -r ../flow flowNoMesh; rm -r flowNoMesh/constant/polyMesh; frozen flowNoMesh' \
+     'flowNoMesh.* has no mesh' 'keyword case' 'Mesh it'
+bad  flowTransportMissing 'cp -r ../flow flowNoTP; rm flowNoTP/constant/transportProperties; frozen flowNoTP' \
+     'has no .*flowNoTP/constant/transportProperties' 'keyword case' 'viscosity is read from it'
 bad  flowNoTimes         'cp -r ../flow flowEmpty; rm -r flowEmpty/0; frozen flowEmpty' \
      'has no time directories' 'keyword case' 'run its solver first'
 
@@ -202,6 +206,10 @@ bad  flowTimeNotWritten  'fcp flowProvider/frozenCoeffs/time 7' \
      'Time 7 \(keyword time\) is not a time' 'Its times'
 bad  flowTimeWrongType   'fcp flowProvider/frozenCoeffs/time "\"last\""' \
      'expected latestTime or a time value' "The flow case's times"
+bad  flowCaseWrongType   'fcp flowProvider/frozenCoeffs/case 5' \
+     'frozenCoeffs.case at line' 'expected string'
+bad  maxOutsideShareZero 'fcp flowProvider/frozenCoeffs/maxOutsideShare 0' \
+     'Keyword maxOutsideShare' 'is 0' 'must be in \(0, 1\]'
 bad  maxOutsideShareBad  'fcp flowProvider/frozenCoeffs/maxOutsideShare 1.5' \
      'Keyword maxOutsideShare' 'must be in \(0, 1\]' 'frozenCoeffs'
 bad  interpolationUnknown 'fcp flowProvider/frozenCoeffs/interpolation cellPiont' \
@@ -224,12 +232,21 @@ bad  analyticNuNegative  'analytic "flow uniform; U (0 0 0); nu -1e-3;"' \
      'Keyword nu' 'must be > 0' 'kinematic viscosity'
 bad  analyticFlowMissing 'analytic "U (0 0 0); nu 1e-3;"' \
      'Keyword flow missing' 'simpleShear.*rigidRotation' 'analyticCoeffs'
+bad  analyticNuWrongType 'analytic "flow uniform; U (0 0 0); nu fast;"' \
+     'analyticCoeffs.nu at line' 'expected scalar'
+bad  analyticUMissing    'analytic "flow uniform; nu 1e-3;"' \
+     "Keyword 'U' missing" 'flow uniform needs U' 'velocity \[m/s\]'
+bad  analyticUWrongType  'analytic "flow uniform; U 5; nu 1e-3;"' \
+     'analyticCoeffs.U at line' "Expected a '\('"
 bad  liveInFiberFoam     'fcp flowProvider "{ model live; liveCoeffs { } }"' \
      'keyword U' 'function object' 'frozen or timeSeries'
 
 # the cloud
 bad  noCloud             'rm -r 0/lagrangian' \
      'No fibers at the start time 0' 'lagrangian/fiberCloud' 'fiberSeed'
+
+bad  emptyCloud          'rm -r 0/lagrangian/fiberCloud/*' \
+     'No fibers at the start time 0' 'holds no segments' 'fiberSeed'
 
 # walls
 bad  wallPatchUnknown    'wallWith "{ model wallPatches; wallPatchesCoeffs { patches (walls inlet); } }"' \
@@ -238,6 +255,8 @@ bad  wallPlanesPatchUnknown 'wallWith "{ model wallPlanes; wallPlanesCoeffs { pa
      'Keyword patches' 'wals' 'matches no patch' 'Its wall patches: .*walls' 'wallPlanesCoeffs'
 bad  wallPatchRegex      'wallWith "{ model wallPatches; wallPatchesCoeffs { patches (walls \"rib.*\"); } }"' \
      'rib\.\*' 'matches no patch' 'Its wall patches'
+bad  wallPatchesWrongType 'wallWith "{ model wallPatches; wallPatchesCoeffs { patches walls; } }"' \
+     'wallPatchesCoeffs.patches at line' "expected <int> or '\('"
 bad  wallPatchesEmpty    'wallWith "{ model wallPatches; wallPatchesCoeffs { patches (); } }"' \
      'Keyword patches' 'empty list' 'wall patches: .*walls'
 bad  wallCellSizeNegative 'wallWith "{ model wallPatches; wallPatchesCoeffs { cellSize -1; } }"' \

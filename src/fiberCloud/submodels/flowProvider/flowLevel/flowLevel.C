@@ -39,18 +39,26 @@ Foam::flowLevel::flowLevel
     );
     interp_ = interpolationModel::New(coeffs);
 
-    const IOdictionary transportDict
+    IOobject transportIO
     (
-        IOobject
-        (
-            "transportProperties",
-            time_->constant(),
-            time_(),
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        )
+        "transportProperties",
+        time_->constant(),
+        time_(),
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
     );
+    if (!transportIO.typeHeaderOk<IOdictionary>(false))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "The flow case " << caseDir << " (keyword case) has no "
+            << transportIO.objectPath() << ": the viscosity is read from it"
+            << " (single phase: transportModel and its coefficients, as"
+            << " simpleFoam and pimpleFoam read it; interFoam: phases and"
+            << " their models)." << nl
+            << "Name the case the flow was solved in" << exit(FatalIOError);
+    }
+    const IOdictionary transportDict(transportIO);
     twoPhase_ = transportDict.found("phases");
     if (twoPhase_)
     {
@@ -131,6 +139,23 @@ void Foam::flowLevel::load(const instant& t)
     time_->setTime(t, 0);
     if (!mesh_.valid())
     {
+        const word inst
+        (
+            time_->findInstance
+            (
+                polyMesh::meshSubDir, "points", IOobject::READ_IF_PRESENT
+            )
+        );
+        const fileName points(time_->path()/inst/polyMesh::meshSubDir/"points");
+        if (!isFile(points))
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "The flow case " << time_->path() << " (keyword case) has"
+                << " no mesh: no " << polyMesh::meshSubDir/"points" << " in"
+                << " constant or in time " << time_->timeName() << nl
+                << "Mesh it (blockMesh, snappyHexMesh, ...), or name the case"
+                << " the flow was solved in" << exit(FatalIOError);
+        }
         mesh_.reset
         (
             new fvMesh
