@@ -273,6 +273,10 @@ bad  wallNotDict         'wallWith wallPatches' \
 # the function object
 bad  functionObjectParallel -b fo 'decomposePar >log.decomposePar 2>&1; run="mpirun --oversubscribe -np 2 pimpleFoam -parallel"' \
      'does not run in parallel' 'fiberCloud' 'serially'
+# (pimpleFoam itself stops on the NaN by SIGFPE in its Courant number before
+# the function objects start; without the trap the live provider names it)
+bad  liveNaNU -b fo '"$PYTHON" "$setup" flow nanU --pimple --format binary --nan 0:3; cp nanU/0/U 0/U; rm -r nanU; run="env FOAM_SIGFPE=false pimpleFoam"' \
+     'Field U' 'non-finite' 'cell 3' '0/U' "The solver's field U"
 warn functionObjectNoCloud -b fo 'rm -r 0/lagrangian; run=pimpleFoam' \
      'no fibers at time 0' 'fiberSeed' 'runs without fibers'
 
