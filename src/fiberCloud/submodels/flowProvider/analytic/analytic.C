@@ -105,7 +105,11 @@ Foam::flowProviderModels::analytic::analytic
     {
         const vector Omega(coeffs_.get<vector>
         (
-            need("Omega", "the angular velocity [rad/s], a vector, e.g. Omega (0 0 1);")
+            need
+            (
+                "Omega",
+                "the angular velocity [rad/s], a vector, e.g. Omega (0 0 1);"
+            )
         ));
         const vector origin
         (

@@ -270,9 +270,10 @@ void Foam::flowSampler::checkCoverage(const dictionary& coeffs) const
     if (!flowBox.overlaps(fiberBox))
     {
         FatalIOErrorInFunction(coeffs)
-            << "The flow mesh of " << source_.c_str() << " (keyword case), bounding"
-            << " box " << flowBox << ", and the fiber case's mesh, bounding"
-            << " box " << fiberBox << ", do not overlap: the fibers would"
+            << "The flow mesh of " << source_.c_str() << " (keyword case),"
+            << " bounding box " << flowBox << ", and the fiber case's mesh,"
+            << " bounding box " << fiberBox << ", do not overlap: the fibers"
+            << " would"
             << " see no flow at all." << nl
             << "Read the flow case the fibers were seeded for (keyword"
             << " case), or bring the meshes to the same place and units"
@@ -313,11 +314,11 @@ void Foam::flowSampler::checkCoverage(const dictionary& coeffs) const
     {
         FatalIOErrorInFunction(coeffs)
             << nOut << " of the " << n << " fiber segments ("
-            << std::round(1000.0*nOut/n)/10 << " %) have their centres outside the"
-            << " flow mesh"
-            << " of " << source_.c_str() << " (keyword case), more than the "
-            << 100*maxShare_ << " % allowed (" << shareKeyword_.c_str() << "); the"
-            << " first at " << firstOut << "." << nl
+            << std::round(1000.0*nOut/n)/10 << " %) have their centres"
+            << " outside the flow mesh of " << source_.c_str()
+            << " (keyword case), more than the " << 100*maxShare_
+            << " % allowed (" << shareKeyword_.c_str() << "); the first at "
+            << firstOut << "." << nl
             << "The flow mesh, bounding box " << flowBox << ", does not cover"
             << " the fiber case's, " << fiberBox << ": read the flow case the"
             << " fibers were seeded for, or seed them where the flow case has"
