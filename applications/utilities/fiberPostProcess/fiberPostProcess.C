@@ -14,13 +14,17 @@ Description
 
       1. the fibers as polylines, VTK/fibers/<cloud>_<timeIndex>.vtp, with
          VTK/fibers/<cloud>.vtp.series for ParaView: one line per fiber
-         through its hinges (the start hinge x_i = c_i - (l_i/2) p_i of
-         each segment, in segmentIndex order, plus the end hinge of the
-         last), so a fiber of N segments has N+1 points. Point and cell
-         data: fiberId, length (contour length sum l_i [m]) and
-         nSegments; cell data also endToEnd (|R| [m], R = sum_i l_i p_i,
-         which is x_N - x_0 for a connected chain) and
-         diameter [m]. ASCII XML, Float64 points (17 digits);
+         through its hinges x_0 .. x_N, the chain the cloud steps: segments
+         grouped and ordered by (fiberId, segmentIndex) as fiberCloud
+         gathers them (sortIntoChains), the start hinge c_r - (l_r/2) p_r
+         of the first segment r at its centre (not parked on a boundary
+         face; segment 0 if all are) gives x_0 = x_r - sum_{i<r} l_i p_i
+         (fiberChainMap::firstHinge) and x_{i+1} = x_i + l_i p_i the
+         others (FiberSet::addFiber), so a fiber of N segments has N+1
+         points. Point and cell data: fiberId, length (contour length
+         sum l_i [m]) and nSegments; cell data also endToEnd (|R| [m],
+         R = sum_i l_i p_i, which is x_N - x_0) and diameter [m]. ASCII
+         XML, Float64 points (17 digits);
 
       2. Eulerian fields on the mesh, in the time directory (computed by
          fiberEulerianFields, as fiberCloud writes them at write times;
@@ -99,9 +103,13 @@ Usage
 #include "ListListOps.H"
 #include "foamVtkSeriesWriter.H"
 #include "fiberEulerianFields.H"
+#include "fiberChainOrder.H"
+#include "fiberChainMap.H"
+#include "coreVectors.H"
 
 #include <algorithm>
 #include <limits>
+#include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -121,10 +129,25 @@ struct segmentTable
 {
     labelList fiberId;
     labelList segmentIndex;
+    //- fiberSegment status (>= fiberCloud::statusOutlet: parked on a
+    //  boundary face, not at its centre)
+    labelList status;
     pointField centre;
     vectorField direction;
     scalarField length;
     scalarField diameter;
+
+    //- Start hinge c - (l/2) p of segment si (fiberSegment::startHinge)
+    point startHinge(const label si) const
+    {
+        return centre[si] - 0.5*length[si]*direction[si];
+    }
+
+    //- End hinge c + (l/2) p of segment si (fiberSegment::endHinge)
+    point endHinge(const label si) const
+    {
+        return centre[si] + 0.5*length[si]*direction[si];
+    }
 };
 
 
@@ -198,6 +221,7 @@ segmentTable localSegments(const fiberCloud& cloud)
     const label n = cloud.size();
     s.fiberId.setSize(n);
     s.segmentIndex.setSize(n);
+    s.status.setSize(n);
     s.centre.setSize(n);
     s.direction.setSize(n);
     s.length.setSize(n);
@@ -208,6 +232,7 @@ segmentTable localSegments(const fiberCloud& cloud)
     {
         s.fiberId[i] = seg.fiberId();
         s.segmentIndex[i] = seg.segmentIndex();
+        s.status[i] = seg.status();
         s.centre[i] = seg.position();
         s.direction[i] = seg.direction();
         s.length[i] = seg.length();
@@ -224,6 +249,7 @@ segmentTable gatherSegments(const segmentTable& local)
     segmentTable s;
     s.fiberId = gatherToMaster(local.fiberId);
     s.segmentIndex = gatherToMaster(local.segmentIndex);
+    s.status = gatherToMaster(local.status);
     s.centre = gatherToMaster<point>(local.centre);
     s.direction = gatherToMaster<vector>(local.direction);
     s.length = gatherToMaster<scalar>(local.length);
@@ -232,94 +258,177 @@ segmentTable gatherSegments(const segmentTable& local)
 }
 
 
-//- Group the segments by fiberId, order them by segmentIndex and build the
-//  hinges. Two segments with the same fiberId and segmentIndex are an
-//  error; a gap in the indices or a chain whose end and start hinges do
-//  not meet is reported (the polyline is drawn through the start hinges
-//  as they are).
-List<fiberChain> assembleFibers(const segmentTable& s, const word& cloudName)
+//- A row of the segmentTable under its chain key
+struct segmentRef
 {
-    const label n = s.fiberId.size();
-    labelList order(identity(n));
-    std::stable_sort
+    label fiberId;
+    label index;
+    label row;
+};
+
+
+//- The rows of the table in chain order, fibers in id order and segments
+//  in segmentIndex order (sortIntoChains: the cloud's gather's order)
+std::vector<segmentRef> chainOrder(const segmentTable& s)
+{
+    std::vector<segmentRef> refs;
+    refs.reserve(s.fiberId.size());
+    forAll(s.fiberId, si)
+    {
+        refs.push_back({s.fiberId[si], s.segmentIndex[si], si});
+    }
+    sortIntoChains
     (
-        order.begin(),
-        order.end(),
-        [&s](const label a, const label b)
+        refs,
+        [](const segmentRef& r) { return chainKey(r.fiberId, r.index); }
+    );
+    return refs;
+}
+
+
+//- The gaps in the segmentIndex sequence of the chain refs[b, e); two
+//  segments with the same segmentIndex are an error
+label indexGaps
+(
+    const std::vector<segmentRef>& refs,
+    const label b,
+    const label e,
+    const word& cloudName
+)
+{
+    label nGaps = 0;
+    for (label k = b + 1; k < e; ++k)
+    {
+        if (refs[k].index == refs[k - 1].index)
         {
-            return
-                s.fiberId[a] < s.fiberId[b]
-             || (
-                    s.fiberId[a] == s.fiberId[b]
-                 && s.segmentIndex[a] < s.segmentIndex[b]
-                );
+            FatalErrorInFunction
+                << "Cloud " << cloudName << ": fiber " << refs[k].fiberId
+                << " has two segments with segmentIndex " << refs[k].index
+                << exit(FatalError);
         }
+        if (refs[k].index != refs[k - 1].index + 1)
+        {
+            ++nGaps;
+        }
+    }
+    return nGaps;
+}
+
+
+//- The largest distance between the end hinge of a segment and the start
+//  hinge of the next, from the particle data (roundoff for a connected
+//  chain)
+scalar largestHingeGap(const segmentTable& s, const labelUList& segments)
+{
+    scalar gap = 0;
+    for (label k = 1; k < segments.size(); ++k)
+    {
+        gap = max
+        (
+            gap,
+            mag(s.startHinge(segments[k]) - s.endHinge(segments[k - 1]))
+        );
+    }
+    return gap;
+}
+
+
+//- The segment a chain is built from (as fiberChainMap's gather): the
+//  first whose particle is at its centre (status < statusOutlet), segment
+//  0 if all are parked on boundary faces
+label referenceSegment(const segmentTable& s, const labelUList& segments)
+{
+    forAll(segments, k)
+    {
+        if (s.status[segments[k]] < fiberCloud::statusOutlet)
+        {
+            return k;
+        }
+    }
+    return 0;
+}
+
+
+//- Fiber id from its rows of the table (in chain order), with the hinges
+//  of the chain the cloud steps: the first from the start hinge of the
+//  reference segment (fiberChainMap::firstHinge), the others rebuilt from
+//  it, x_{i+1} = x_i + l_i p_i (FiberSet::addFiber)
+fiberChain buildChain
+(
+    const segmentTable& s,
+    const label id,
+    const labelUList& segments
+)
+{
+    std::vector<fiberCore::Vector3> dirs;
+    std::vector<double> lengths;
+    for (const label si : segments)
+    {
+        dirs.push_back(toEigen(s.direction[si]));
+        lengths.push_back(s.length[si]);
+    }
+    const label ref = referenceSegment(s, segments);
+    fiberCore::FiberMaterial m;
+    m.d = s.diameter[segments[0]];
+    fiberCore::FiberSet chain;
+    chain.addFiber
+    (
+        fiberChainMap::firstHinge
+        (
+            s.startHinge(segments[ref]), dirs, lengths, ref
+        ),
+        dirs, lengths, m, id
     );
 
+    fiberChain f;
+    f.id = id;
+    f.segments = segments;
+    f.hinges.setSize(chain.x.size());
+    forAll(f.hinges, h)
+    {
+        f.hinges[h] = toFoam(chain.x[h]);
+    }
+    f.diameter = m.d;
+    // L and R = sum_i l_i p_i from the particle data (R is the chain's
+    // x_N - x_0 but for the roundoff of the rebuild)
+    f.length = 0;
+    f.endToEnd = Zero;
+    for (const label si : segments)
+    {
+        f.length += s.length[si];
+        f.endToEnd += s.length[si]*s.direction[si];
+    }
+    return f;
+}
+
+
+//- Group the segments by fiberId, order them by segmentIndex and build
+//  each fiber's chain (buildChain). Two segments with the same fiberId and
+//  segmentIndex are an error; a gap in the indices is a warning (the chain
+//  joins the segments in index order), and the log reports the largest
+//  gap between the end and start hinges of consecutive segments
+List<fiberChain> assembleFibers(const segmentTable& s, const word& cloudName)
+{
+    const std::vector<segmentRef> refs(chainOrder(s));
     DynamicList<fiberChain> fibers;
     label nGaps = 0;
     scalar maxMismatch = 0;
-
-    label start = 0;
-    while (start < n)
-    {
-        const label id = s.fiberId[order[start]];
-        label end = start + 1;
-        while (end < n && s.fiberId[order[end]] == id)
+    forEachChain
+    (
+        refs,
+        [](const segmentRef& r) { return r.fiberId; },
+        [&](const label id, const label b, const label e)
         {
-            ++end;
-        }
-
-        fiberChain f;
-        f.id = id;
-        f.segments = SubList<label>(order, end - start, start);
-        f.hinges.setSize(f.segments.size() + 1);
-        f.length = 0;
-        f.diameter = s.diameter[f.segments[0]];
-
-        forAll(f.segments, k)
-        {
-            const label si = f.segments[k];
-            if (k > 0)
+            nGaps += indexGaps(refs, b, e, cloudName);
+            labelList segments(e - b);
+            forAll(segments, k)
             {
-                const label prev = f.segments[k - 1];
-                if (s.segmentIndex[si] == s.segmentIndex[prev])
-                {
-                    FatalErrorInFunction
-                        << "Cloud " << cloudName << ": fiber " << id
-                        << " has two segments with segmentIndex "
-                        << s.segmentIndex[si] << exit(FatalError);
-                }
-                if (s.segmentIndex[si] != s.segmentIndex[prev] + 1)
-                {
-                    ++nGaps;
-                }
-                const point prevEnd
-                (
-                    s.centre[prev] + 0.5*s.length[prev]*s.direction[prev]
-                );
-                const point thisStart
-                (
-                    s.centre[si] - 0.5*s.length[si]*s.direction[si]
-                );
-                maxMismatch = max(maxMismatch, mag(thisStart - prevEnd));
+                segments[k] = refs[b + k].row;
             }
-            f.hinges[k] = s.centre[si] - 0.5*s.length[si]*s.direction[si];
-            f.length += s.length[si];
+            maxMismatch = max(maxMismatch, largestHingeGap(s, segments));
+            fibers.append(buildChain(s, id, segments));
         }
-        const label last = f.segments.last();
-        f.hinges.last() = s.centre[last] + 0.5*s.length[last]*s.direction[last];
-        // R = sum_i l_i p_i: the chain's own x_N - x_0 (fiberCloud rebuilds
-        // the hinges so), free of the roundoff of the particle positions
-        f.endToEnd = Zero;
-        for (const label si : f.segments)
-        {
-            f.endToEnd += s.length[si]*s.direction[si];
-        }
-
-        fibers.append(std::move(f));
-        start = end;
-    }
+    );
 
     if (nGaps)
     {
@@ -328,9 +437,9 @@ List<fiberChain> assembleFibers(const segmentTable& s, const word& cloudName)
             << " segmentIndex sequence of a fiber; the polylines join the"
             << " segments in index order" << endl;
     }
-    Info<< "    " << fibers.size() << " fibers, " << n << " segments;"
-        << " largest gap between the end hinge of a segment and the start"
-        << " hinge of the next: " << maxMismatch << " m" << endl;
+    Info<< "    " << fibers.size() << " fibers, " << s.fiberId.size()
+        << " segments; largest gap between the end hinge of a segment and"
+        << " the start hinge of the next: " << maxMismatch << " m" << endl;
 
     return List<fiberChain>(std::move(fibers));
 }
