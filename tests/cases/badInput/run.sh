@@ -280,6 +280,18 @@ bad  liveNaNU -b fo '"$PYTHON" "$setup" flow nanU --pimple --format binary --nan
 warn functionObjectNoCloud -b fo 'rm -r 0/lagrangian; run=pimpleFoam' \
      'no fibers at time 0' 'fiberSeed' 'runs without fibers'
 
+# material, the stability guard (fiberStepGuard), unknown keywords
+bad  materialEZero       'fcp material/E 0' \
+     'Keyword E' 'must be a finite value > 0' 'valid range'
+bad  materialSigmaUNegative 'fcp material/sigmaU -1e6' \
+     'Keyword sigmaU' 'must be a finite value > 0' 'valid range'
+bad  explicitBendingDt   'fcp material/E 1e12; fcp bending "{ model linearHinge; linearHingeCoeffs { implicit false; } }"; ctl deltaT 1e-4' \
+     'exceeds the explicit limit' 'explicit bending of fiber' 'implicit true' 'Use deltaT <='
+bad  contactStiffnessDt  'contactOn; fcp contact/excludedVolumeCoeffs/shearRateRef 1e6' \
+     'exceeds the explicit limit' 'contact stiffness' 'shearRateRef' 'softer contact'
+warn unknownKeyword      'fcp logIntervall 10; fcp breakage "{ model criticalAngle; criticalAngleCoeffs { } thetaCrit 0.1; }"' \
+     'Unknown keyword logIntervall' 'Known here: .*logInterval' 'Unknown keyword thetaCrit' 'criticalAngleCoeffs'
+
 # ---------------------------------------------------------------------------------
 echo "badInput: $nBad stopping cases and $nWarn warning cases passed, ${#failed[@]} failed, in $((SECONDS - start)) s"
 [ ${#failed[@]} -eq 0 ] || fail "badInput: failed cases: ${failed[*]}"
