@@ -30,6 +30,33 @@ Usage
 
 #include "fvCFD.H"
 #include "fiberCloud.H"
+#include <csignal>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace
+{
+    //- The signal that asked the run to stop (0: none)
+    volatile std::sig_atomic_t stopSignal = 0;
+
+    //- SIGTERM, SIGINT: finish the step, write this time, end (a second
+    //  one: the default action, the run dies; the last complete write
+    //  stays, see fiberCloudState's marker)
+    extern "C" void requestStop(int sig)
+    {
+        stopSignal = sig;
+    }
+
+    void catchStopSignals()
+    {
+        struct sigaction sa;
+        sa.sa_handler = requestStop;
+        sigemptyset(&sa.sa_mask);
+        sa.sa_flags = SA_RESETHAND;
+        sigaction(SIGTERM, &sa, nullptr);
+        sigaction(SIGINT, &sa, nullptr);
+    }
+}
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -71,12 +98,25 @@ int main(int argc, char *argv[])
 
     Info<< "\nStarting time loop\n" << endl;
 
+    // SIGTERM or Ctrl-C: the current step ends and its time is written
+    // (stopAt writeNow in a runTimeModifiable controlDict: Time's own)
+    catchStopSignals();
     while (runTime.loop())
     {
         fibers.evolve();
 
+        if (stopSignal)
+        {
+            Info<< "fiberFoam: signal " << int(stopSignal) << " ("
+                << (stopSignal == SIGINT ? "SIGINT" : "SIGTERM")
+                << "): writing time " << runTime.timeName()
+                << " and stopping" << nl << endl;
+            runTime.writeAndEnd();
+            break;
+        }
         runTime.write();
     }
+    fibers.writeSummary();
 
     runTime.printExecutionTime(Info);
 

@@ -15,8 +15,16 @@ Foam::fiberChainMap::fiberChainMap(const fvMesh& mesh)
 :
     mesh_(mesh),
     shifts_(periodicTransforms(mesh)),
-    rotational_(anyRotates(shifts_))
-{}
+    rotational_(anyRotates(shifts_)),
+    isOutlet_(mesh.boundaryMesh().size(), false)
+{
+    // Until the cloud sets them: every patch of type "patch"
+    forAll(mesh.boundaryMesh(), patchi)
+    {
+        isOutlet_[patchi] =
+            mesh.boundaryMesh()[patchi].type() == polyPatch::typeName;
+    }
+}
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -241,13 +249,13 @@ void Foam::fiberChainMap::leaveThroughBoundary(fiberSegment& s, const point& c)
         return;
     }
 
-    // Outside: parked on the face where it stopped. Beyond an outlet (a
-    // "patch") the fiber leaves once all its segments are out; beyond any
-    // other boundary (a wall the contact did not hold) it is kept
+    // Outside: parked on the face where it stopped. Beyond an outlet
+    // (outletPatches) the fiber leaves once all its segments are out;
+    // beyond any other boundary (a wall the contact did not hold, an
+    // inlet) it is kept
     const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
     const label patchi = pbm.whichPatch(s.face());
-    const bool outlet =
-        patchi >= 0 && pbm[patchi].type() == polyPatch::typeName;
+    const bool outlet = patchi >= 0 && isOutlet_[patchi];
     s.status() =
         outlet ? fiberCloud::statusOutlet : fiberCloud::statusBeyondWall;
 }
@@ -338,6 +346,9 @@ Foam::label Foam::fiberChainMap::scatter(Cloud<fiberSegment>& cloud)
 
     std::vector<fiberSegment*> removed;
     label nRemoved = 0;
+    exits_.clear();
+    parked_.clear();
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
     for (int o = 0; o < fibers_.nFibers(); ++o)
     {
         const int f = fiberInOrder(o);
@@ -345,6 +356,7 @@ Foam::label Foam::fiberChainMap::scatter(Cloud<fiberSegment>& cloud)
         const int h0 = fibers_.hingeBegin(f);
         const int N = fibers_.nSegments(f);
         bool allOut = true;
+        bool anyParked = false;
         for (label i = 0; i < N; ++i)
         {
             const int k = k0 + i;
@@ -377,9 +389,30 @@ Foam::label Foam::fiberChainMap::scatter(Cloud<fiberSegment>& cloud)
                 leaveThroughBoundary(s, c);
             }
             allOut = allOut && s.status() == fiberCloud::statusOutlet;
+            anyParked =
+                anyParked || s.status() == fiberCloud::statusBeyondWall;
+        }
+        if (anyParked)
+        {
+            parked_.push_back(label(fibers_.id[f]));
         }
         if (allOut)
         {
+            // The record: the mean of the parked particles (on the outlet
+            // faces), the patch of segment 0's face
+            point place(Zero);
+            for (label i = 0; i < N; ++i)
+            {
+                place += segs_[k0 + i]->position();
+            }
+            exits_.push_back
+            ({
+                label(fibers_.id[f]),
+                pbm.whichPatch(segs_[k0]->face()),
+                place/N,
+                scalar(fibers_.contourLength(f)),
+                label(N)
+            });
             removed.insert(removed.end(), &segs_[k0], &segs_[k0] + N);
             ++nRemoved;
         }

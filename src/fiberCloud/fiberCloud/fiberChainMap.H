@@ -27,8 +27,8 @@ Description
     one, see periodicShifts.H) and takes its new direction (rotated with
     the map across a rotational cyclic). The chains stay unwrapped. A
     centre outside the mesh parks the particle on the boundary face where
-    it stopped: statusOutlet beyond a "patch", statusBeyondWall beyond any
-    other boundary. A fiber whose segments are all beyond outlets is
+    it stopped: statusOutlet beyond an outlet (setOutlets, the cloud's
+    outletPatches), statusBeyondWall beyond any other boundary. A fiber whose segments are all beyond outlets is
     removed. In a 2-D mesh (empty patches) the centres keep their
     out-of-plane coordinate.
 
@@ -48,6 +48,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "fiberSegment.H"
 #include "periodicShifts.H"
+#include "fiberCrossingRecords.H"
 #include "state/FiberSet.H"
 #include <vector>
 
@@ -85,6 +86,16 @@ class fiberChainMap
 
         //- Some of them rotate
         const bool rotational_;
+
+        //- Per patch: an outlet (default: every patch of type "patch")
+        boolList isOutlet_;
+
+        //- The fibers removed at outlets by the last scatter
+        std::vector<fiberCrossingRecords::outletExit> exits_;
+
+        //- The ids of the fibers with a segment parked beyond a boundary
+        //  that is no outlet, after the last scatter
+        std::vector<label> parked_;
 
 
         // Workspace (kept between steps)
@@ -176,6 +187,25 @@ public:
         //- Move the particles to the fibers' segments; returns the number
         //  of fibers removed at outlets (their particles deleted)
         label scatter(Cloud<fiberSegment>& cloud);
+
+        //- Set the outlets (per patch)
+        void setOutlets(const boolList& isOutlet)
+        {
+            isOutlet_ = isOutlet;
+        }
+
+        //- The fibers removed at outlets by the last scatter
+        const std::vector<fiberCrossingRecords::outletExit>& exits() const
+        {
+            return exits_;
+        }
+
+        //- The fibers with a segment parked beyond a boundary that is no
+        //  outlet (statusBeyondWall), after the last scatter
+        const std::vector<label>& parked() const
+        {
+            return parked_;
+        }
 
         //- The fibers
         fiberCore::FiberSet& fibers()

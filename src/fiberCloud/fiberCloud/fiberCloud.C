@@ -13,6 +13,7 @@
 #include "MinMax.H"
 #include "hydrodynamicsModel.H"
 #include "flowProviderModel.H"
+#include "fiberCrossingRecords.H"
 #include "integratorModel.H"
 #include "bendingModel.H"
 #include "contactModel.H"
@@ -152,6 +153,16 @@ void Foam::fiberCloud::start()
         }
         Info<< nl << endl;
     }
+
+    crossings_.reset
+    (
+        new fiberCrossingRecords
+        (
+            mesh_, name(), properties_(), *flowProvider_, state_.time()
+        )
+    );
+    map_->setOutlets(crossings_->isOutlet());
+    Info<< endl;
 
     map_->gather(*this, E_, sigmaU_, state_.nextFiberId());
     contacts_.reset
@@ -322,6 +333,7 @@ void Foam::fiberCloud::fiberStep(const scalar t0, const scalar dt)
 
     double tp = profile_.start();
     map_->gather(*this, E_, sigmaU_, state_.nextFiberId());
+    crossings_->beforeStep(map_->fibers());
     profile_.stop(fiberProfile::gather, tp);
     if (contacts_->active())
     {
@@ -340,6 +352,20 @@ void Foam::fiberCloud::fiberStep(const scalar t0, const scalar dt)
     profile_.stop(fiberProfile::breakage, tp);
     tp = profile_.start();
     state_.nRemoved() += map_->scatter(*this);
+    crossings_->afterStep(map_->fibers(), map_->exits(), t0 + dt);
+    for (const label id : map_->parked())
+    {
+        if (everParked_.insert(id) && everParked_.size() == 1)
+        {
+            WarningInFunction
+                << "Cloud " << name() << ", time " << t0 + dt << ": fiber "
+                << id << " has a segment parked beyond a boundary that is"
+                << " no outlet (status " << label(statusBeyondWall)
+                << "; outlets: outletPatches). It stays in the cloud, not"
+                << " counted as left; the progress line and the final line"
+                << " count such fibers (warned once)" << endl;
+        }
+    }
     profile_.stop(fiberProfile::scatter, tp);
     profile_.count(nSegmentsNow_);
 }
@@ -365,6 +391,8 @@ void Foam::fiberCloud::report(const label nSub, const label removedBefore)
         c.nSubCycles = nSub;
         c.nRemoved = state_.nRemoved();
         c.nOutside = flowProvider_->nOutside();
+        c.nParked = label(map_->parked().size());
+        c.nEverParked = everParked_.size();
         log_->write(mesh_.time(), c);
     }
 }
@@ -383,7 +411,14 @@ Foam::fiberCloud::fiberCloud
     // No class check on the positions header: decomposePar and
     // reconstructPar write it as Cloud<passiveParticle> (as for OpenFOAM's
     // own clouds, which read with checkClass false)
-    Cloud<fiberSegment>(mesh, cloudName, false),
+    // (a run from a time whose write is incomplete stops first)
+    Cloud<fiberSegment>
+    (
+        readFields && dynamics
+      ? fiberCloudState::checkComplete(mesh, cloudName) : mesh,
+        cloudName,
+        false
+    ),
     mesh_(mesh),
     rho_(0),
     E_(0),
@@ -523,6 +558,21 @@ void Foam::fiberCloud::evolve(const label nSubCycles)
 }
 
 
+void Foam::fiberCloud::writeSummary()
+{
+    if (!crossings_)
+    {
+        return;
+    }
+    Info<< "fiberCloud " << name() << ": fibers left through outlets "
+        << state_.nRemoved() << ", ";
+    crossings_->writeCounts(Info);
+    Info<< " (this run); fibers parked beyond boundaries that are no"
+        << " outlets " << map_->parked().size() << " now, "
+        << everParked_.size() << " in this run" << endl;
+}
+
+
 void Foam::fiberCloud::writeFields() const
 {
     Cloud<fiberSegment>::writeFields();
@@ -533,8 +583,10 @@ void Foam::fiberCloud::writeFields() const
     }
     if (stepper_)
     {
-        // Counters a restart needs, with full precision
+        // Counters a restart needs, with full precision, then the marker
+        // of a complete write
         state_.write();
+        state_.writeMarker();
     }
 }
 

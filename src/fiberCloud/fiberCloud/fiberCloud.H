@@ -160,6 +160,7 @@ class fiberChainMap;
 class fiberContactManager;
 class fiberProgressLog;
 class fiberOrientationRecords;
+class fiberCrossingRecords;
 
 /*---------------------------------------------------------------------------*\
                          Class fiberCloud Declaration
@@ -202,6 +203,11 @@ class fiberCloud
         std::unique_ptr<fiberContactManager> contacts_;
         std::unique_ptr<fiberProgressLog> log_;
         std::unique_ptr<fiberOrientationRecords> orientations_;
+        std::unique_ptr<fiberCrossingRecords> crossings_;
+
+        //- The fibers seen parked beyond a boundary that is no outlet in
+        //  this run (warned once, at the first)
+        labelHashSet everParked_;
 
         //- Fibers and segments of the last step
         label nFibersNow_;
@@ -259,7 +265,7 @@ public:
     {
         statusActive = 0,       //!< at its centre, free
         statusInFamily = 1,     //!< born from a split, sibling excluded
-        statusOutlet = 2,       //!< centre beyond an outlet ("patch")
+        statusOutlet = 2,       //!< centre beyond an outlet (outletPatches)
         statusBeyondWall = 3    //!< centre beyond another boundary
     };
 
@@ -335,6 +341,10 @@ public:
         {
             return state_.lastDeltaT();
         }
+
+        //- The final lines (dynamics only): fibers left per outlet, fibers
+        //  parked beyond boundaries that are no outlets
+        void writeSummary();
 
         //- Write the particle fields and, with dynamics, the restart
         //  state uniform/lagrangian/<cloudName>/fiberCloudState

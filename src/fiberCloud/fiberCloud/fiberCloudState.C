@@ -6,6 +6,8 @@
 #include "fiberCloudState.H"
 #include "IOdictionary.H"
 #include "cloud.H"
+#include "OFstream.H"
+#include "OSspecific.H"
 #include <cstdio>
 #include <string>
 
@@ -143,6 +145,82 @@ void Foam::fiberCloudState::write() const
         true
     );
     IOstream::defaultPrecision(prec);
+}
+
+
+void Foam::fiberCloudState::writeMarker() const
+{
+    if (!Pstream::master())
+    {
+        return;
+    }
+    const fileName dir
+    (
+        mesh_.time().timePath()/"uniform"/cloud::prefix/cloudName_
+    );
+    mkDir(dir);
+    OFstream os(dir/"fiberCloudComplete");
+    os  << "// fiberFoam: the cloud " << cloudName_ << " and its state at"
+        << " time " << mesh_.time().timeName() << " are written completely"
+        << nl << "time " << mesh_.time().timeName() << ";" << nl;
+}
+
+
+const Foam::fvMesh& Foam::fiberCloudState::checkComplete
+(
+    const fvMesh& mesh,
+    const word& cloudName
+)
+{
+    const Time& runTime = mesh.time();
+    const fileName dir(runTime.timePath()/"uniform"/cloud::prefix/cloudName);
+    const fileName state(dir/"fiberCloudState");
+    const fileName marker(dir/"fiberCloudComplete");
+    const bool hasState = isFile(state);
+    const bool hasMarker = isFile(marker);
+    if (hasState && hasMarker)
+    {
+        return mesh;
+    }
+
+    // A continuation: an earlier time holds the cloud
+    word earlier;
+    const scalar now = runTime.value();
+    for (const instant& t : runTime.times())
+    {
+        if
+        (
+            t.value() < now - 1e-12*max(mag(now), 1)
+         && isFile
+            (
+                runTime.path()/t.name()/cloud::prefix/cloudName/"positions"
+            )
+        )
+        {
+            earlier = t.name();
+        }
+    }
+    if (hasState || earlier.size())
+    {
+        FatalErrorInFunction
+            << "Cloud " << cloudName << " at time " << runTime.timeName()
+            << ": the write of this time is incomplete or damaged:" << nl
+            << "    " << state << (hasState ? " is there, " : " is missing, ")
+            << marker << " (written after the cloud's fields and the state)"
+            << (hasMarker ? " is there" : " is missing") << nl;
+        if (earlier.size())
+        {
+            FatalError
+                << "    (time " << earlier << " holds the cloud too: this"
+                << " time continues a run, and a restart needs both files)"
+                << nl;
+        }
+        FatalError
+            << "    Restart from the previous complete time (startFrom"
+            << " startTime; startTime <time>;) or delete the incomplete time"
+            << " directory " << runTime.timePath() << exit(FatalError);
+    }
+    return mesh;
 }
 
 

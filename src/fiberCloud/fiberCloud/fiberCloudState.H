@@ -18,6 +18,13 @@ Description
     continues bit for bit. A clock that disagrees with the case's time by
     more than the time name's rounding stops the run.
 
+    Data safety: after the cloud's fields and the state of a time, the
+    cloud writes the marker uniform/lagrangian/<cloud>/fiberCloudComplete;
+    a run that starts from a time whose state lacks the marker (a write
+    killed midway), or from a continuation time (an earlier time holds the
+    cloud) without the state or the marker, stops with the time, the files
+    and the hint to restart from the previous time or delete this one.
+
 SourceFiles
     fiberCloudState.C
 
@@ -86,6 +93,22 @@ public:
 
         //- Write it to the current time (17 digits)
         void write() const;
+
+        //- Write the completion marker of the current time,
+        //  uniform/lagrangian/<cloud>/fiberCloudComplete (after the
+        //  cloud's fields and the state: a time without it is incomplete)
+        void writeMarker() const;
+
+        //- Before the cloud of the current time is read for a run: stop,
+        //  naming the time and the files, when the time's write is
+        //  incomplete (a state without the marker), or when the time is a
+        //  continuation (an earlier time holds the cloud) without the
+        //  state or the marker. Returns mesh.
+        static const fvMesh& checkComplete
+        (
+            const fvMesh& mesh,
+            const word& cloudName
+        );
 
         //- Stop if the clock and runTimeValue disagree beyond the rounding
         //  of the time name (where: what was compared)

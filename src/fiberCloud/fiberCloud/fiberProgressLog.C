@@ -56,6 +56,11 @@ void Foam::fiberProgressLog::write(const Time& runTime, const counts& c)
     {
         Info<< ", fibers left through outlets " << c.nRemoved;
     }
+    if (c.nEverParked)
+    {
+        Info<< ", fibers parked beyond non-outlet boundaries " << c.nParked
+            << " (" << c.nEverParked << " in this run)";
+    }
     if (c.nOutside)
     {
         Info<< ", flow samples outside the domain so far " << c.nOutside;

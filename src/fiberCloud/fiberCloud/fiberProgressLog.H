@@ -9,7 +9,9 @@ Description
     The cloud's progress line every logInterval case steps: time, fibers,
     segments, contacts (and neighbour-list builds so far), broken hinges,
     max hinge angle, wall time per step (and segment-steps/s), estimated
-    time left, fibers left through outlets, flow samples outside; with the
+    time left, fibers left through outlets, fibers parked beyond
+    boundaries that are no outlets (now and in this run), flow samples
+    outside; with the
     profile on, a second line with the CPU seconds per step of each phase.
 
 SourceFiles
@@ -50,6 +52,8 @@ public:
         label nSubCycles = 1;
         label nRemoved = 0;
         label nOutside = 0;
+        label nParked = 0;              //!< fibers parked beyond walls now
+        label nEverParked = 0;          //!< ... in this run
     };
 
 
