@@ -26,6 +26,7 @@ fiberfoam_case_test(outlet outlet/run.sh case)
 fiberfoam_case_test(parallelMessage parallelMessage/run.sh case)
 fiberfoam_case_test(rotationalCyclic rotationalCyclic/run.sh case)
 fiberfoam_case_test(outletPatches outletPatches/run.sh case)
+fiberfoam_case_test(killRestart killRestart/run.sh case)
 
 # The project's shell scripts: shellcheck warnings fail (variables that come
 # from sourced OpenFOAM/fiberFoam files are exempt: SC2154, SC1090, SC1091)

@@ -1,0 +1,121 @@
+#!/bin/bash
+# Data safety: the restart case (contacts, friction, walls, breakage, AB2;
+# deltaT 1e-5, binary output every 10000 steps) run 0 -> 1 uninterrupted; then
+#   sigkill: killed with SIGKILL at a random-ish moment after a few writes,
+#            restarted from the latest time with the completion marker
+#            (fiberCloudComplete), the later times deleted;
+#   sigterm: SIGTERM after a few writes: fiberFoam writes the current time
+#            and ends with exit 0; restarted from latestTime.
+# Every Lagrangian file and the fiberCloudState at time 1 must be byte-
+# identical to the uninterrupted run's. Then the restart check: a time
+# whose marker is missing (a write killed midway), or a continuation time
+# without fiberCloudState, stops with a message naming the time and file.
+. "$(dirname "$0")/../caseFunctions.sh" "$1"
+
+requireTools blockMesh fiberSeed fiberFoam foamDictionary
+rm -rf "$runDir" && mkdir -p "$runDir"
+"$PYTHON" "$testDir/../restart/setup.py" "$runDir/full" "$testDir/../fiberCases" || fail "setup.py"
+cd "$runDir/full" || fail "no case"
+foamDictionary -entry writeInterval -set 10000 system/controlDict >/dev/null && foamDictionary -entry deltaT -set 1e-5 system/controlDict >/dev/null && foamDictionary -entry logInterval -set 1000 constant/fiberCloudProperties >/dev/null || fail "foamDictionary"
+runStep blockMesh
+runStep fiberSeed
+rm -rf "$runDir/fresh" && cp -r "$runDir/full" "$runDir/fresh"
+runStep fiberFoam
+[ -f 1/uniform/lagrangian/fiberCloud/fiberCloudComplete ] || fail "no completion marker at time 1"
+
+# The latest time of case $1 with the completion marker
+latestComplete()
+{
+    local t best=""
+    for t in $(foamListTimes -case "$1" 2>/dev/null)
+    do
+        [ -f "$1/$t/uniform/lagrangian/fiberCloud/fiberCloudComplete" ] && best=$t
+    done
+    echo "$best"
+}
+
+# Files at time 1 of case $1 that differ from the uninterrupted run
+compareAt1()
+{
+    local f g n=0 d=0
+    for f in "$runDir/full"/1/lagrangian/fiberCloud/* "$runDir/full"/1/uniform/lagrangian/fiberCloud/*
+    do
+        g="$runDir/$1/${f#"$runDir/full"/}"
+        n=$((n + 1))
+        if ! cmp -s "$f" "$g"
+        then
+            d=$((d + 1))
+            echo "    differs: ${f#"$runDir/full"/}" 1>&2
+        fi
+    done
+    echo "$n $d"
+}
+
+for sig in KILL TERM
+do
+    c=sig$sig
+    cp -r "$runDir/fresh" "$runDir/$c"
+    cd "$runDir/$c" || fail "no $c"
+    fiberFoam > log.fiberFoam.1 2>&1 &
+    pid=$!
+    # after a few writes (time 0.3 complete), a random-ish delay
+    for _ in $(seq 1 600)
+    do
+        [ -f 0.3/uniform/lagrangian/fiberCloud/fiberCloudComplete ] && break
+        kill -0 "$pid" 2>/dev/null || break
+        sleep 0.05
+    done
+    sleep "0.$((RANDOM % 10))$((RANDOM % 10))"
+    kill -"$sig" "$pid" 2>/dev/null || fail "$c: fiberFoam ended before the kill (too fast a case)"
+    wait "$pid"
+    rc=$?
+    if [ "$sig" = TERM ]
+    then
+        [ "$rc" -eq 0 ] || fail "$c: fiberFoam exited $rc on SIGTERM (log.fiberFoam.1)"
+        grep -q "signal 15 (SIGTERM): writing time" log.fiberFoam.1 || fail "$c: no stop message"
+        t=$(latestComplete .)
+        [ "$t" = "$(foamListTimes -latestTime 2>/dev/null | tail -1)" ] \
+            || fail "$c: the latest time $(foamListTimes -latestTime | tail -1) is not complete"
+        foamDictionary -entry startFrom -set latestTime system/controlDict >/dev/null || fail "foamDictionary"
+    else
+        t=$(latestComplete .)
+        [ -n "$t" ] || fail "$c: no complete time after the kill"
+        for d in $(foamListTimes -time "$t:" 2>/dev/null)
+        do
+            [ "$d" = "$t" ] || rm -rf "$d"
+        done
+        foamDictionary -entry startFrom -set startTime system/controlDict >/dev/null || fail "foamDictionary"
+        foamDictionary -entry startTime -set "$t" system/controlDict >/dev/null || fail "foamDictionary"
+    fi
+    echo "$c: killed at $(grep -o 'time [0-9.e-]*, fibers' log.fiberFoam.1 | tail -1), restart from $t"
+    runStep fiberFoam
+    grep -q "restart state from" log.fiberFoam || fail "$c: the restart did not read fiberCloudState"
+    read -r n d < <(compareAt1 "$c")
+    [ "$d" -eq 0 ] || fail "$c: $d of $n files at time 1 differ from the uninterrupted run"
+    [ "$n" -ge 15 ] || fail "$c: only $n files compared"
+    echo "$c: $n files at time 1 identical byte for byte"
+done
+
+# A write killed midway: the marker is missing (the positions truncated)
+expectStop()
+{
+    local c=$1 pattern=$2
+    cd "$runDir/$c" || fail "no $c"
+    rm -rf 0.6*  0.7* 0.8* 0.9* 1 log.fiberFoam
+    foamDictionary -entry startFrom -set latestTime system/controlDict >/dev/null || fail "foamDictionary"
+    if fiberFoam > log.fiberFoam 2>&1
+    then
+        fail "$c: fiberFoam ran from an incomplete time"
+    fi
+    grep -q "$pattern" log.fiberFoam || { tail -20 log.fiberFoam; fail "$c: no message '$pattern'"; }
+    grep -q "Restart from the previous complete time" log.fiberFoam || fail "$c: no hint"
+    echo "$c: stopped: $(grep -m1 "$pattern" log.fiberFoam)"
+}
+cp -r "$runDir/full" "$runDir/noMarker"
+rm "$runDir/noMarker/0.5/uniform/lagrangian/fiberCloud/fiberCloudComplete"
+truncate -s 100 "$runDir/noMarker/0.5/lagrangian/fiberCloud/positions"
+expectStop noMarker '0.5/uniform/lagrangian/fiberCloud/fiberCloudState" is there, .*0.5/uniform/lagrangian/fiberCloud/fiberCloudComplete" .* is missing'
+cp -r "$runDir/full" "$runDir/noState"
+rm "$runDir/noState/0.5/uniform/lagrangian/fiberCloud/fiberCloudState"
+expectStop noState '0.5/uniform/lagrangian/fiberCloud/fiberCloudState" is missing'
+echo "killRestart: passed"
