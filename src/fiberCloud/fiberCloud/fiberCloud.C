@@ -14,6 +14,7 @@
 #include "MinMax.H"
 #include "hydrodynamicsModel.H"
 #include "flowProviderModel.H"
+#include "fiberCrossingRecords.H"
 #include "integratorModel.H"
 #include "bendingModel.H"
 #include "contactModel.H"
@@ -127,7 +128,7 @@ void Foam::fiberCloud::warnUnknownKeywords(const dictionary& dict) const
             "material", "hydrodynamics", "flowProvider", "integrator",
             "bending", "contact", "friction", "wall", "breakage",
             "logInterval", "orientationInterval", "eulerianFields",
-            "profile", "guard"
+            "profile", "guard", "outletPatches", "crossings"
         }
     );
     warnUnknown(dict.subDict("material"), {"rho", "E", "sigmaU"});
@@ -266,6 +267,16 @@ void Foam::fiberCloud::start()
         }
         Info<< nl << endl;
     }
+
+    crossings_.reset
+    (
+        new fiberCrossingRecords
+        (
+            mesh_, name(), properties_(), *flowProvider_, state_.time()
+        )
+    );
+    map_->setOutlets(crossings_->isOutlet());
+    Info<< endl;
 
     map_->gather(*this, E_, sigmaU_, state_.nextFiberId());
     contacts_.reset
@@ -444,6 +455,7 @@ void Foam::fiberCloud::fiberStep(const scalar t0, const scalar dt)
 
     double tp = profile_.start();
     map_->gather(*this, E_, sigmaU_, state_.nextFiberId());
+    crossings_->beforeStep(map_->fibers());
     profile_.stop(fiberProfile::gather, tp);
     if (contacts_->active())
     {
@@ -462,6 +474,20 @@ void Foam::fiberCloud::fiberStep(const scalar t0, const scalar dt)
     profile_.stop(fiberProfile::breakage, tp);
     tp = profile_.start();
     state_.nRemoved() += map_->scatter(*this, lengthOut_);
+    crossings_->afterStep(map_->fibers(), map_->exits(), t0 + dt);
+    for (const label id : map_->parked())
+    {
+        if (everParked_.insert(id) && everParked_.size() == 1)
+        {
+            WarningInFunction
+                << "Cloud " << name() << ", time " << t0 + dt << ": fiber "
+                << id << " has a segment parked beyond a boundary that is"
+                << " no outlet (status " << label(statusBeyondWall)
+                << "; outlets: outletPatches). It stays in the cloud, not"
+                << " counted as left; the progress line and the final line"
+                << " count such fibers (warned once)" << endl;
+        }
+    }
     profile_.stop(fiberProfile::scatter, tp);
     profile_.count(nSegmentsNow_);
 }
@@ -487,6 +513,8 @@ void Foam::fiberCloud::report(const label nSub, const label removedBefore)
         c.nSubCycles = nSub;
         c.nRemoved = state_.nRemoved();
         c.nOutside = flowProvider_->nOutside();
+        c.nParked = label(map_->parked().size());
+        c.nEverParked = everParked_.size();
         log_->write(mesh_.time(), c);
     }
 }
@@ -505,7 +533,14 @@ Foam::fiberCloud::fiberCloud
     // No class check on the positions header: decomposePar and
     // reconstructPar write it as Cloud<passiveParticle> (as for OpenFOAM's
     // own clouds, which read with checkClass false)
-    Cloud<fiberSegment>(mesh, cloudName, false),
+    // (a run from a time whose write is incomplete stops first)
+    Cloud<fiberSegment>
+    (
+        readFields && dynamics
+      ? fiberCloudState::checkComplete(mesh, cloudName) : mesh,
+        cloudName,
+        false
+    ),
     mesh_(mesh),
     rho_(0),
     E_(0),
@@ -648,8 +683,32 @@ void Foam::fiberCloud::evolve(const label nSubCycles)
 }
 
 
+void Foam::fiberCloud::writeSummary()
+{
+    if (!crossings_)
+    {
+        return;
+    }
+    Info<< "fiberCloud " << name() << ": fibers left through outlets "
+        << state_.nRemoved() << ", ";
+    crossings_->writeCounts(Info);
+    Info<< " (this run); fibers parked beyond boundaries that are no"
+        << " outlets " << map_->parked().size() << " now, "
+        << everParked_.size() << " in this run" << endl;
+}
+
+
 void Foam::fiberCloud::writeFields() const
 {
+    if (stepper_)
+    {
+        // Nothing wrong is written: the invariants first (a stop here
+        // leaves this time without its completion marker)
+        guard_->checkInvariants
+        (
+            *this, map_->shifts(), lengthStart_, lengthOut_
+        );
+    }
     Cloud<fiberSegment>::writeFields();
     if (eulerianFields_.size())
     {
@@ -658,14 +717,10 @@ void Foam::fiberCloud::writeFields() const
     }
     if (stepper_)
     {
-        // Nothing wrong is written: the invariants first
-        guard_->checkInvariants
-        (
-            *this, map_->shifts(), lengthStart_, lengthOut_
-        );
-
-        // Counters a restart needs, with full precision
+        // Counters a restart needs, with full precision, then the marker
+        // of a complete write
         state_.write();
+        state_.writeMarker();
     }
 }
 
