@@ -139,6 +139,40 @@ Foam::scalar Foam::fiberStepGuard::bendingLimit
 }
 
 
+void Foam::fiberStepGuard::contactLimit
+(
+    const fiberCore::FiberSet& all,
+    const contactModel& contact,
+    const scalar radius
+)
+{
+    if (!contact.active() || !all.nSegments())
+    {
+        return;
+    }
+
+    // The documented rule (docs/core-contact.md): the contact of a
+    // segment of length l_max moving at shearRateRef l_max
+    scalar lMax = 0;
+    scalar aMax = 0;
+    for (const double l : all.l)
+    {
+        lMax = max(lMax, l);
+    }
+    for (const fiberCore::FiberMaterial& m : all.material)
+    {
+        aMax = max(aMax, 0.5*m.d);
+    }
+    const scalar Bev = contact.parameters().ev.Bev;
+    dtContact_ = radius*aMax/(Bev*lMax*contact.shearRateRef());
+    contactWhy_ = "contact stiffness: shearRateRef "
+      + Foam::name(contact.shearRateRef()) + " 1/s, Bev "
+      + Foam::name(Bev) + ", largest segment " + Foam::name(lMax)
+      + " m, radius " + Foam::name(aMax) + " m (shearRateRef l dt < "
+      + Foam::name(radius) + " a/Bev)";
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::fiberStepGuard::start
@@ -210,28 +244,7 @@ void Foam::fiberStepGuard::start
         }
     }
 
-    if (contact.active() && all.nSegments())
-    {
-        // The documented rule (docs/core-contact.md): the contact of a
-        // segment of length l_max moving at shearRateRef l_max
-        scalar lMax = 0;
-        scalar aMax = 0;
-        for (const double l : all.l)
-        {
-            lMax = max(lMax, l);
-        }
-        for (const fiberCore::FiberMaterial& m : all.material)
-        {
-            aMax = max(aMax, 0.5*m.d);
-        }
-        const scalar Bev = contact.parameters().ev.Bev;
-        dtContact_ = radius*aMax/(Bev*lMax*contact.shearRateRef());
-        contactWhy_ = "contact stiffness: shearRateRef "
-          + Foam::name(contact.shearRateRef()) + " 1/s, Bev "
-          + Foam::name(Bev) + ", largest segment " + Foam::name(lMax)
-          + " m, radius " + Foam::name(aMax) + " m (shearRateRef l dt < "
-          + Foam::name(radius) + " a/Bev)";
-    }
+    contactLimit(all, contact, radius);
     reduce(Uref_, maxOp<scalar>());
     reduce(gdotRef_, maxOp<scalar>());
 
@@ -333,16 +346,25 @@ void Foam::fiberStepGuard::checkFiber
                 return;
             }
         }
+        // The centre's displacement relative to the fluid (the mean of
+        // the segment's samples: both layouts are symmetric about the
+        // centre): advection with the flow is exact at any step
+        fiberCore::Vector3 uc = fiberCore::Vector3::Zero();
+        for (int q = lay.begin[i]; q < lay.begin[i + 1]; ++q)
+        {
+            uc += s[q].u;
+        }
+        uc /= std::max(1, lay.begin[i + 1] - lay.begin[i]);
         const fiberCore::Vector3 vc =
-            all.v[k] + all.w[k].cross(0.5*all.l[k]*p);
+            all.v[k] + all.w[k].cross(0.5*all.l[k]*p) - uc;
         if (vc.norm()*dt > jumpFraction_*L)
         {
             violation
             (
                 "fiber " + Foam::name(label(all.id[f])) + ", segment "
               + Foam::name(i) + ", step from time " + Foam::name(t0)
-              + " by " + Foam::name(dt) + " s: the centre jumps "
-              + Foam::name(vc.norm()*dt) + " m, more than "
+              + " by " + Foam::name(dt) + " s: the centre moves "
+              + Foam::name(vc.norm()*dt) + " m relative to the flow, more than "
               + Foam::name(jumpFraction_) + " L = "
               + Foam::name(jumpFraction_*L) + " m: reduce deltaT"
             );

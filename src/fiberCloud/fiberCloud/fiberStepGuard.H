@@ -33,7 +33,8 @@ Description
         it (tests/cases/wallPatches, step). Hence the default factor 10,
         more than twice the largest transient seen; the blow-ups the guard
         is for are beyond 1e3 (issue 9: 3e5 m/s in a flow of 10 m/s);
-      - a segment centre moves less than jumpFraction L in one step.
+      - a segment centre moves less than jumpFraction L relative to the
+        flow in one step (advection itself is exact at any step).
     At every write (the particles):
       - finite positions and fields, unit directions (|p| - 1 < 1e-9);
       - closed chains: consecutive segments of a fiber meet to within
@@ -138,6 +139,15 @@ class fiberStepGuard
             const scalar eta,
             const scalar radius
         ) const;
+
+
+        //- The documented contact rule's limit (contact model active)
+        void contactLimit
+        (
+            const fiberCore::FiberSet& fibers,
+            const contactModel& contact,
+            const scalar radius
+        );
 
 
 public:

@@ -23,7 +23,16 @@ do
     fi
     runStep blockMesh
     runStep fiberSeed
-    runStep fiberFoam
+    if [ "$variant" = empty ]
+    then
+        # fiberFoam stops on a case without fibers (issue 9): the empty
+        # case is rendered at its start time
+        fiberFoam > log.fiberFoam 2>&1 && fail "fiberFoam ran without fibers"
+        grep -q "No fibers at the start time" log.fiberFoam \
+            || fail "fiberFoam: no message for the case without fibers"
+    else
+        runStep fiberFoam
+    fi
 done
 
 nSeg="$(grep -o 'Seeded [0-9]* fibers, [0-9]* segments' "$base/fibers/log.fiberSeed" | awk '{print $4}')"

@@ -174,7 +174,10 @@ void Foam::flowSampler::startStep() const
     {
         stopUncovered(nStepUncovered_, nStep_, true);
     }
-    nPrevStep_ = nStep_;
+    // (the samples at the start time are the start-up checks', not a
+    // step's: no reference for the first step's early check)
+    nPrevStep_ =
+        stepIndex_ == fiberMesh_.time().startTimeIndex() ? 0 : nStep_;
     nStep_ = 0;
     nStepUncovered_ = 0;
     stepIndex_ = ti;
