@@ -65,7 +65,9 @@ do
         kill -0 "$pid" 2>/dev/null || break
         sleep 0.05
     done
-    sleep "0.$((RANDOM % 10))$((RANDOM % 10))"
+    # (short against the rest of the run, 0.7 of it, about 1 s: the kill
+    # must come before the end on a quiet machine too)
+    sleep "0.0$((RANDOM % 10))"
     kill -"$sig" "$pid" 2>/dev/null || fail "$c: fiberFoam ended before the kill (too fast a case)"
     wait "$pid"
     rc=$?
