@@ -1,0 +1,24 @@
+#!/bin/bash
+# 2-D with contacts, friction and walls (issue 9, defect 2): on a
+# one-cell-thick mesh (empty front and back) 30 coplanar fibers are driven
+# onto the walls and into each other by a planar extension; then the same
+# with two crossing pairs added (full overlap at the start, a soft contact
+# law). Every direction must stay in the plane, every centre in the
+# mid-plane, every chain closed and the total length conserved, at every
+# write (check.py).
+. "$(dirname "$0")/../caseFunctions.sh" "$1"
+
+requireTools blockMesh fiberSeed fiberFoam
+rm -rf "$runDir" && mkdir -p "$runDir"
+for variant in touching crossing
+do
+    "$PYTHON" "$testDir/setup.py" "$runDir/$variant" "$testDir/../fiberCases" "$variant" \
+        || fail "setup.py $variant"
+    cd "$runDir/$variant" || fail "no case $variant"
+    runStep blockMesh
+    runStep fiberSeed
+    runStep fiberFoam
+    "$PYTHON" "$testDir/check.py" "$runDir/$variant" "$testDir/../fiberCases" "$variant" \
+        || fail "check.py $variant"
+done
+echo "twoDContact: passed"
