@@ -83,6 +83,13 @@ SolveStatus ChainSystem::solve(int N, double eta, double a)
         const Vector3 Mn = i + 1 < N ? M[i + 1] : Vector3::Zero();
         bF_[i] = R[i].fF + Fc[i];
         bT_[i] = R[i].fT + Tc[i] + Mi - Mn;
+        if (planar.on())
+        {
+            // Only in-plane forces and moments about the normal act (flow,
+            // contact and wall loads, hinge moments alike)
+            bF_[i] = planar.inPlane(bF_[i]);
+            bT_[i] = planar.alongNormal(bT_[i]);
+        }
         fMax = std::max(fMax, bF_[i].cwiseAbs().maxCoeff());
         tMax = std::max(tMax, bT_[i].cwiseAbs().maxCoeff());
         implicit = implicit || (i > 0 && c[i] != 0);
@@ -132,6 +139,34 @@ SolveStatus ChainSystem::solve(int N, double eta, double a)
     {
         st.code = SolveCode::singular;
         return st;
+    }
+
+    if (planar.on())
+    {
+        // The projection of the solution that keeps the constraint rows
+        // exact. With every p_i in the plane the equations split into two
+        // decoupled sets: (v in the plane, w along n, X in the plane) and
+        // (v along n, w in the plane, X along n). Writing P = Id - n n^T,
+        // Q = n n^T: P (w x p) = (Q w) x p and Q (w x p) = (P w) x p, so
+        // the in-plane part of the closure v_{i+1} = v_i + w_i x l_i p_i
+        // involves only (P v, Q w), the normal part only (Q v, P w); the
+        // resistance blocks of an in-plane segment (Rvv, Rww keep the
+        // split, Rvw = -Rwv maps Q w into the plane and P w onto n) and the
+        // hinge blocks (Id - m m^T, m in the plane) couple the sets no
+        // more. With the right-hand side projected the second set is
+        // homogeneous and its solution zero: projecting v, X with P and w
+        // with Q removes only round-off and leaves every in-plane
+        // constraint row exactly as solved. Projecting v alone, or w onto
+        // n without v into the plane, would leave a normal closure row
+        // violated (P w x p != 0, or Q v_{i+1} != Q v_i). With w along n
+        // the rotation keeps p in the plane (exactly for a coordinate
+        // axis n: FiberStepper::move).
+        for (int i = 0; i < N; ++i)
+        {
+            vs_[i] = planar.inPlane(vs_[i]);
+            ws_[i] = planar.alongNormal(ws_[i]);
+            Xs_[i] = planar.inPlane(Xs_[i]);
+        }
     }
 
     bool solFinite = true;

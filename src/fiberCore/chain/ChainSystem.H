@@ -34,6 +34,14 @@ Description
     After each solve the non-dimensional residuals are evaluated from the
     equations themselves (not from the factorisation).
 
+    Planar mode (planar.on(), 2-D meshes; docs/model.md "2-D planar mode"):
+    the right-hand side is projected before the scaling, every force into
+    the plane and every moment onto its normal n, and the solution after
+    it, v and X in the plane, w along n; the directions p must lie in the
+    plane. The solve then is the planar problem's (the residuals are
+    evaluated on the projected solution). Off: not a single operation of
+    the 3-D solve changes.
+
     Storage is allocated once for maxSegments (grows if a longer chain
     comes); solve() does not allocate.
 
@@ -50,6 +58,7 @@ Usage
 #define fiberCore_ChainSystem_H
 
 #include "hydrodynamics/HydrodynamicModel.H"
+#include "geometry/PlanarMode.H"
 #include <vector>
 
 namespace fiberCore
@@ -146,6 +155,9 @@ public:
 
     //- Tolerance on the non-dimensional constraint residual
     double residualTol = 1e-10;
+
+    //- 2-D planar mode (off by default)
+    PlanarMode planar;
 
     //- Solve the first N segments' system; etaRef [Pa s], a = d/2 [m].
     //  N must be 1..capacity() (std::length_error otherwise)

@@ -30,6 +30,7 @@ FiberStepper::FiberStepper
     )
 {
     sys_.residualTol = settings.residualTol;
+    sys_.planar = settings.planar;
     reserve(maxSegments);
 }
 

@@ -46,7 +46,14 @@ Usage
         bending.implicit| linearised into the solve       | true
         solver          | block or banded                 | block
         residualTol     | max constraint residual         | 1e-10
+        planar          | 2-D planar mode (normal n)      | off
     \endtable
+
+    Planar mode (settings.planar on, a one-cell-thick OpenFOAM mesh): every
+    solve projects its loads (flow, SegmentLoads, hinge moments) and its
+    rates (ChainSystem::planar), so v_i lies in the plane and w_i along its
+    normal; the move then rotates each p_i about the normal and a fiber in
+    the plane stays in it (docs/model.md "2-D planar mode").
 
 \*---------------------------------------------------------------------------*/
 
@@ -88,6 +95,11 @@ struct StepperSettings
 
     //- Largest accepted non-dimensional constraint residual
     double residualTol = 1e-10;
+
+    //- 2-D planar mode: the chain solve keeps forces in the plane, moments
+    //  and angular velocities along its normal (geometry/PlanarMode.H);
+    //  off by default
+    PlanarMode planar;
 };
 
 
