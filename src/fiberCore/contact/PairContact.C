@@ -39,6 +39,50 @@ fiberCore::Vector3 fiberCore::anyNormal(const Vector3& p)
 }
 
 
+fiberCore::Vector3 fiberCore::inPlaneNormal
+(
+    const Segment& A,
+    const Segment& B,
+    const double sA,
+    const double sB,
+    const PlanarMode& planar
+)
+{
+    // The in-plane unit normal of the axis of S, pointing to the side of
+    // the point c (on S's axis line: the side d points to)
+    auto sideNormal = [&planar]
+    (
+        const Segment& S,
+        const Vector3& c,
+        const Vector3& d
+    )
+    {
+        Vector3 m = planar.n.cross(planar.inPlane(S.p));
+        const double nm = m.norm();
+        m = nm > 0.0 ? Vector3(m/nm) : anyNormal(planar.n);
+        double side = m.dot(c - S.centre());
+        if (side == 0.0)
+        {
+            side = m.dot(d);
+        }
+        return side < 0.0 ? Vector3(-m) : m;
+    };
+
+    // The segment whose crossing point lies nearer one of its ends (as a
+    // fraction of its length) is the one that went through: it is pushed
+    // back across the other's axis, normal to that axis, towards its own
+    // centre (the side of its longer part, so that the shorter part has to
+    // pass). Ties: B is pushed off A
+    const double eA = std::min(sA, A.l - sA)/std::max(A.l, 1e-300);
+    const double eB = std::min(sB, B.l - sB)/std::max(B.l, 1e-300);
+    if (eB <= eA)
+    {
+        return sideNormal(A, B.centre(), B.p);          // force +F n on B
+    }
+    return -sideNormal(B, A.centre(), A.p);             // force -F n on A
+}
+
+
 fiberCore::PairContact fiberCore::pairContact
 (
     const Segment& A,
@@ -65,7 +109,19 @@ fiberCore::PairContact fiberCore::pairContact
     pc.sB = cp.sB;
 
     // Normal: G/|G|, or at full overlap a direction normal to both axes
-    if (dist > 1e-12*a)
+    if (par.planar.on())
+    {
+        // In the plane: G's in-plane part, or where it vanishes (coplanar
+        // axes crossing, or G along the plane's normal) the in-plane normal
+        // that pushes the segment that went through back. 1e-9 a: far
+        // above the round-off of G's in-plane part at a crossing (~1e-16
+        // of the coordinates)
+        const Vector3 Gp = par.planar.inPlane(cp.G);
+        const double dp = Gp.norm();
+        pc.n = dp > 1e-9*a
+          ? Vector3(Gp/dp) : inPlaneNormal(A, B, cp.sA, cp.sB, par.planar);
+    }
+    else if (dist > 1e-12*a)
     {
         pc.n = cp.G/dist;
     }

@@ -12,6 +12,17 @@ Description
 
     - n = G/|G| from A to B (G from closestPoints). At full overlap
       (|G| < 1e-12 a) n is pA x pB, or any normal of pA when parallel.
+    - Planar mode (par.planar on, 2-D meshes): n is the in-plane part of G,
+      G - (G.n_p) n_p normalised (n_p the plane's normal). Where that part
+      vanishes (below 1e-9 a: coplanar axes that cross, parallel axes at
+      full overlap, or axes of two planes crossing in projection, where G
+      lies along n_p) n is normal to one of the axes within the plane,
+      chosen so that the segment that went through the other is pushed
+      back (inPlaneNormal(); for a B poking through A: A's in-plane normal
+      towards B's centre). Both 3-D fallbacks are out of the plane: for
+      coplanar crossing axes pA x pB is +-n_p itself. The gap ratio keeps
+      the 3-D distance |G|. Consequence: coplanar fibers cannot cross one
+      another (docs/model.md "2-D planar mode").
     - Gap ratio h = (|G| - aA - aB)/a with a = max(aA, aB): |G|/a - 2 for
       two fibers, |G|/a - 1 for a fiber against a wall edge (radius 0).
     - Normal force F^ev(h) n on B, -F^ev(h) n on A.
@@ -53,6 +64,7 @@ Usage
 #include "contact/FrictionLaw.H"
 #include "chain/SegmentLoads.H"
 #include "neighbour/NeighbourPair.H"
+#include "geometry/PlanarMode.H"
 
 #include <vector>
 
@@ -73,6 +85,9 @@ struct ContactParameters
     //- A friction law (not owned); null: regularised Coulomb with mu,
     //  epsV (mu = 0: no friction)
     const FrictionLaw* friction = nullptr;
+
+    //- 2-D planar mode: contact normals in the plane (off by default)
+    PlanarMode planar;
 
     //- Contacts carry friction
     bool hasFriction() const
@@ -127,6 +142,25 @@ struct PairContact
 
 //- Unit vector normal to p (deterministic)
 Vector3 anyNormal(const Vector3& p);
+
+//- Planar mode: the in-plane contact normal (from A to B) of two segments
+//  whose axes cross, at arc lengths sA, sB (coplanar, or in projection
+//  onto the plane of normal planar.n). The segment whose crossing point is
+//  nearer one of its ends (relative to its length) is the one that went
+//  through the other; it is pushed back, normal to the other's axis within
+//  the plane, towards its own centre: the side of its longer part, so that
+//  the shorter part passes. For B: n is the in-plane normal of A towards
+//  B's centre (ties: this one); for A: minus the in-plane normal of B
+//  towards A's centre. A centre on the other's axis line: the side its
+//  direction points to.
+Vector3 inPlaneNormal
+(
+    const Segment& A,
+    const Segment& B,
+    double sA,
+    double sB,
+    const PlanarMode& planar
+);
 
 //- Contact of A and B (B already shifted to its periodic image), with the
 //  start-hinge and angular velocities of both
