@@ -15,7 +15,11 @@ Foam::fiberChainMap::fiberChainMap(const fvMesh& mesh)
 :
     mesh_(mesh),
     shifts_(periodicTransforms(mesh)),
-    rotational_(anyRotates(shifts_))
+    rotational_(anyRotates(shifts_)),
+    planar_(planarMode(mesh)),
+    nProjected_(0),
+    nProjectedLogged_(0),
+    maxOutOfPlane_(0)
 {}
 
 
@@ -64,6 +68,41 @@ void Foam::fiberChainMap::readChain(const label fiberId, const word& cloudName)
         }
         dirs_.push_back(toEigen(s.direction()));
         lengths_.push_back(s.length());
+    }
+}
+
+
+void Foam::fiberChainMap::projectDirections
+(
+    const label fiberId,
+    const word& cloudName
+)
+{
+    // Only a direction with an out-of-plane part is touched: the core keeps
+    // a direction in the plane exactly (a coordinate-axis normal), so this
+    // acts on seeded or written input only, never on round-off of a step
+    for (label i = 0; i < label(dirs_.size()); ++i)
+    {
+        fiberCore::Vector3& p = dirs_[i];
+        const double pn = p.dot(planar_.n);
+        if (pn == 0)
+        {
+            continue;
+        }
+        const fiberCore::Vector3 q = planar_.inPlane(p);
+        if (!(q.norm() > 1e-6*p.norm()))
+        {
+            FatalErrorInFunction
+                << "Fiber " << fiberId << " of cloud " << cloudName
+                << ", segment " << i << ": direction " << toFoam(p)
+                << " is normal to the plane of the 2-D mesh (empty"
+                << " direction " << toFoam(planar_.n) << "): a 2-D run needs"
+                << " fibers in the plane (seed them with randomPlanar or"
+                << " in-plane hinges)" << exit(FatalError);
+        }
+        maxOutOfPlane_ = max(maxOutOfPlane_, mag(pn)/p.norm());
+        p = q;
+        ++nProjected_;
     }
 }
 
@@ -168,6 +207,30 @@ void Foam::fiberChainMap::addChain
         familyIndex_.push_back(s.familyIndex());
     }
     fibers_.hasHistory[f] = chain_[0]->hasHistory() ? 1 : 0;
+
+    if (planar_.on())
+    {
+        // Rates and history as the planar solve gives them (where they are
+        // not: written by a 3-D run): v in the plane, w along the normal
+        for (label i = 0; i < label(chain_.size()); ++i)
+        {
+            const int k = k0 + i;
+            for (fiberCore::Vector3* u : {&fibers_.v[k], &fibers_.vHist[k]})
+            {
+                if (u->dot(planar_.n) != 0)
+                {
+                    *u = planar_.inPlane(*u);
+                }
+            }
+            for (fiberCore::Vector3* u : {&fibers_.w[k], &fibers_.wHist[k]})
+            {
+                if (planar_.inPlane(*u).squaredNorm() != 0)
+                {
+                    *u = planar_.alongNormal(*u);
+                }
+            }
+        }
+    }
 }
 
 
@@ -255,6 +318,24 @@ void Foam::fiberChainMap::leaveThroughBoundary(fiberSegment& s, const point& c)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+fiberCore::PlanarMode Foam::fiberChainMap::planarMode(const polyMesh& mesh)
+{
+    // solutionD: -1 for the direction of the empty patches (one cell thick)
+    const Vector<label>& D = mesh.solutionD();
+    label nEmpty = 0;
+    fiberCore::Vector3 n = fiberCore::Vector3::Zero();
+    for (direction cmpt = 0; cmpt < vector::nComponents; ++cmpt)
+    {
+        if (D[cmpt] == -1)
+        {
+            ++nEmpty;
+            n[cmpt] = 1;
+        }
+    }
+    return nEmpty == 1 ? fiberCore::PlanarMode(n) : fiberCore::PlanarMode();
+}
+
+
 fiberCore::Vector3 Foam::fiberChainMap::firstHinge
 (
     const point& startHinge,
@@ -311,6 +392,10 @@ void Foam::fiberChainMap::gather
                 chain_.push_back(byFiber_[j].s);
             }
             readChain(fiberId, cloud.name());
+            if (planar_.on())
+            {
+                projectDirections(fiberId, cloud.name());
+            }
 
             const label ref = referenceSegment();
             const fiberCore::Vector3 x0 = firstHinge(ref);
@@ -329,6 +414,15 @@ void Foam::fiberChainMap::gather
     );
     fibers_.nextId = std::max(fibers_.nextId, long(nextFiberId));
     orderByCell();
+
+    if (nProjected_ > nProjectedLogged_)
+    {
+        Info<< "fiberCloud " << cloud.name() << ": planar mode: "
+            << nProjected_ - nProjectedLogged_ << " segment directions with"
+            << " an out-of-plane part (largest |p.n| " << maxOutOfPlane_
+            << ") projected into the plane" << endl;
+        nProjectedLogged_ = nProjected_;
+    }
 }
 
 

@@ -32,6 +32,14 @@ Description
     removed. In a 2-D mesh (empty patches) the centres keep their
     out-of-plane coordinate.
 
+    2-D planar mode (planarMode(mesh): on for a mesh with one empty
+    direction, the plane's normal that direction): gather projects the
+    directions into the plane, the rates v, vHist into it and w, wHist
+    onto its normal, where they are not there already (only input that was
+    seeded or written out of the plane: the core keeps the plane exactly,
+    docs/model.md "2-D planar mode"), and says so in the log. A direction
+    along the normal stops the run.
+
     Fibers are stepped and tracked in the order of the cell of their
     segment 0 (mesh data of neighbouring fibers stays in cache; no result
     depends on it).
@@ -49,6 +57,7 @@ SourceFiles
 #include "fiberSegment.H"
 #include "periodicShifts.H"
 #include "state/FiberSet.H"
+#include "geometry/PlanarMode.H"
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -86,6 +95,15 @@ class fiberChainMap
         //- Some of them rotate
         const bool rotational_;
 
+        //- 2-D planar mode (off on a 3-D mesh)
+        const fiberCore::PlanarMode planar_;
+
+        //- Planar mode: segments projected into the plane so far (and in
+        //  the last gather), largest out-of-plane part of a direction
+        label nProjected_;
+        label nProjectedLogged_;
+        scalar maxOutOfPlane_;
+
 
         // Workspace (kept between steps)
 
@@ -122,6 +140,9 @@ class fiberChainMap
         //  chain_ into the frame of segment ref (xform_), dirs_ mapped
         void unwrapRotational(const fiberCore::Vector3& x0, const label ref);
 
+        //- Planar mode: project dirs_ (and count) into the plane
+        void projectDirections(const label fiberId, const word& cloudName);
+
         //- Add chain_ as a fiber, with the rates, history and family
         void addChain
         (
@@ -150,6 +171,17 @@ public:
 
 
     // Member Functions
+
+        //- The 2-D planar mode of a mesh: on with the normal e_k when
+        //  exactly one direction k is empty (solutionD()[k] == -1), else
+        //  off
+        static fiberCore::PlanarMode planarMode(const polyMesh& mesh);
+
+        //- This mesh's planar mode
+        const fiberCore::PlanarMode& planar() const
+        {
+            return planar_;
+        }
 
         //- The first hinge x_0 of a chain of directions dirs and lengths
         //  from the start hinge of its segment ref (the chain the cloud

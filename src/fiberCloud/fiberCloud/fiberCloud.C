@@ -20,6 +20,7 @@
 #include "wallModel.H"
 #include "breakageModel.H"
 #include "integrate/FiberStepper.H"
+#include "coreVectors.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -126,14 +127,29 @@ void Foam::fiberCloud::readProperties()
         new fiberOrientationRecords(mesh_.time(), name(), orientationInterval)
     );
 
+    // 2-D mesh (one cell thick, empty patches): the planar mode of the
+    // chain solve (docs/model.md "2-D planar mode")
+    fiberCore::StepperSettings settings =
+        integrator_->settings(bending_->settings());
+    settings.planar = fiberChainMap::planarMode(mesh_);
+    if (settings.planar.on())
+    {
+        Info<< "fiberCloud " << name() << ": 2-D mesh (empty direction "
+            << toFoam(settings.planar.n) << "): planar mode, forces in the"
+            << " plane, moments and angular velocities along its normal,"
+            << " contact normals in the plane" << nl << endl;
+    }
+    else if (mesh_.nSolutionD() < 2)
+    {
+        WarningInFunction
+            << "Cloud " << name() << ": the mesh has " << mesh_.nSolutionD()
+            << " solution direction(s): no planar mode (it needs exactly"
+            << " one empty direction); the fibers move in 3-D with their"
+            << " centres held in the mesh's empty directions" << endl;
+    }
     stepper_.reset
     (
-        new fiberCore::FiberStepper
-        (
-            hydrodynamics_->core(),
-            integrator_->settings(bending_->settings()),
-            16
-        )
+        new fiberCore::FiberStepper(hydrodynamics_->core(), settings, 16)
     );
 }
 
@@ -162,6 +178,12 @@ void Foam::fiberCloud::start()
     (
         map_->fibers(), state_.lRef(), shifts, map_->rotational()
     );
+    if (map_->planar().on())
+    {
+        // Contact (and wall) normals in the plane, after the contact law
+        // was set up
+        contact_->setPlanar(map_->planar());
+    }
     if (orientations_->on())
     {
         orientations_->write(map_->fibers(), state_.time());

@@ -111,6 +111,13 @@ public:
             return par_;
         }
 
+        //- The 2-D planar mode (after start): contact normals in the plane
+        //  (docs/model.md "2-D planar mode")
+        void setPlanar(const fiberCore::PlanarMode& planar)
+        {
+            par_.planar = planar;
+        }
+
         //- Add the contact loads of the listed pairs of segments (v, w:
         //  the rates of the last solve, empty: at rest) to loads; returns
         //  the number of active contacts
