@@ -6,6 +6,11 @@ the variant, for the messages):
 - every chain closed: |x_i + l_i p_i - x_{i+1}| <= tolX, x_i the written
   startHinge = c_i - (l_i/2) p_i of the particle;
 - total length and the fibers conserved, nothing parked (status <= 1);
+- no two fibers cross: the axes of segments of different fibers stay
+  more than 0.1 a apart (a crossing axis pair is at 0), at every write (in
+  the "crossing" variant, seeded with two crossed pairs, from the first
+  write after the start on: the pairs must have been pushed apart in the
+  plane and stay apart);
 - contacts and wall contacts took place (log.fiberFoam).
 
 tolX: the chain solve's residualTol (1e-10, a relative velocity residual)
@@ -24,7 +29,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, sys.argv[2])
-from fiberCases import readCloud, times
+from fiberCases import readCloud, times, segDist
 
 case, variant = sys.argv[1], sys.argv[3]
 z0, tolP, tolX = 0.25, 1e-12, 1e-12
@@ -33,7 +38,24 @@ ts = times(case)
 first = readCloud(case, ts[0])
 L0 = first["length"].sum()
 nFibers0 = len(set(first["fiberId"].astype(int)))
-worst = {"pz": 0.0, "cz": 0.0, "gap": 0.0, "dL": 0.0}
+worst = {"pz": 0.0, "cz": 0.0, "gap": 0.0, "dL": 0.0, "axis": np.inf}
+a = 0.5 * first["diameter"].max()
+
+
+def closestAxes(c):
+    """smallest axis distance of segments of different fibers"""
+    ids, x, p, l = c["fiberId"].astype(int), c["startHinge"], c["direction"], c["length"]
+    mid = x + 0.5 * l[:, None] * p
+    best = np.inf
+    for i in range(len(ids)):
+        near = np.where((ids[i + 1:] != ids[i])
+                        & (np.linalg.norm(mid[i + 1:] - mid[i], axis=1) < l[i] + l.max()))[0] + i + 1
+        for j in near:
+            best = min(best, segDist(x[i], p[i], l[i], x[j], p[j], l[j]))
+    return best
+
+
+
 for t in ts[1:]:
     c = readCloud(case, t)
     p, l, x = c["direction"], c["length"], c["startHinge"]
@@ -51,8 +73,10 @@ for t in ts[1:]:
             e = x[k[:-1]] + l[k[:-1], None] * p[k[:-1]] - x[k[1:]]
             gap = max(gap, np.linalg.norm(e, axis=1).max())
     dL = abs(l.sum() - L0) / L0
-    worst = {"pz": max(worst["pz"], pz), "cz": max(worst["cz"], cz),
-             "gap": max(worst["gap"], gap), "dL": max(worst["dL"], dL)}
+    worst["pz"] = max(worst["pz"], pz)
+    worst["cz"] = max(worst["cz"], cz)
+    worst["gap"] = max(worst["gap"], gap)
+    worst["dL"] = max(worst["dL"], dL)
     if pz > tolP:
         failures.append(f"time {t}: |p_z| {pz:.3g} > {tolP:g}")
     if cz > tolX:
@@ -62,6 +86,10 @@ for t in ts[1:]:
     if dL > 1e-14 or len(set(ids)) != nFibers0:
         failures.append(f"time {t}: {len(set(ids))} fibers (of {nFibers0}), "
                         f"length changed by {dL:.3g}")
+    axis = closestAxes(c)
+    worst["axis"] = min(worst["axis"], axis)
+    if axis < 0.1 * a:
+        failures.append(f"time {t}: two fibers cross (axes {axis / a:.3g} a apart)")
     if (c["status"] > 1).any():
         failures.append(f"time {t}: {(c['status'] > 1).sum()} segments parked")
 log = open(f"{case}/log.fiberFoam").read()
@@ -70,6 +98,7 @@ walls = [int(m) for m in re.findall(r"\+ (\d+) wall", log)]
 print(f"twoDContact {variant}: {len(ts) - 1} times, {nFibers0} fibers, "
       f"max |p_z| {worst['pz']:.3g}, max |c_z - z0| {worst['cz']:.3g} m, "
       f"max chain gap {worst['gap']:.3g} m, length drift {worst['dL']:.3g}, "
+      f"closest axes {worst['axis'] / a:.3g} a, "
       f"contacts up to {max(contacts, default=0)} + {max(walls, default=0)} wall")
 if max(contacts, default=0) == 0 or max(walls, default=0) == 0:
     failures.append("no fiber-fiber or no wall contact in the log (the test needs both)")

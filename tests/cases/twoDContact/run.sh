@@ -1,11 +1,11 @@
 #!/bin/bash
 # 2-D with contacts, friction and walls (issue 9, defect 2): on a
-# one-cell-thick mesh (empty front and back) 30 coplanar fibers are driven
-# onto the walls and into each other by a planar extension; then the same
-# with two crossing pairs added (full overlap at the start, a soft contact
-# law). Every direction must stay in the plane, every centre in the
-# mid-plane, every chain closed and the total length conserved, at every
-# write (check.py).
+# one-cell-thick mesh (empty front and back) 30 coplanar fibers tumble and
+# collide in a shear flow between walls (setup.py); then the same with two
+# crossed pairs added (full overlap at the start, a soft contact law). Every
+# direction must stay in the plane, every centre in the mid-plane, every
+# chain closed, the total length conserved and no two fibers crossing, at
+# every write (check.py).
 . "$(dirname "$0")/../caseFunctions.sh" "$1"
 
 requireTools blockMesh fiberSeed fiberFoam
