@@ -215,20 +215,10 @@ void Foam::fiberChainMap::addChain
         for (label i = 0; i < label(chain_.size()); ++i)
         {
             const int k = k0 + i;
-            for (fiberCore::Vector3* u : {&fibers_.v[k], &fibers_.vHist[k]})
-            {
-                if (u->dot(planar_.n) != 0)
-                {
-                    *u = planar_.inPlane(*u);
-                }
-            }
-            for (fiberCore::Vector3* u : {&fibers_.w[k], &fibers_.wHist[k]})
-            {
-                if (planar_.inPlane(*u).squaredNorm() != 0)
-                {
-                    *u = planar_.alongNormal(*u);
-                }
-            }
+            planar_.keepInPlane(fibers_.v[k]);
+            planar_.keepInPlane(fibers_.vHist[k]);
+            planar_.keepAlongNormal(fibers_.w[k]);
+            planar_.keepAlongNormal(fibers_.wHist[k]);
         }
     }
 }

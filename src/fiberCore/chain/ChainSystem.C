@@ -87,8 +87,8 @@ SolveStatus ChainSystem::solve(int N, double eta, double a)
         {
             // Only in-plane forces and moments about the normal act (flow,
             // contact and wall loads, hinge moments alike)
-            bF_[i] = planar.inPlane(bF_[i]);
-            bT_[i] = planar.alongNormal(bT_[i]);
+            planar.keepInPlane(bF_[i]);
+            planar.keepAlongNormal(bT_[i]);
         }
         fMax = std::max(fMax, bF_[i].cwiseAbs().maxCoeff());
         tMax = std::max(tMax, bT_[i].cwiseAbs().maxCoeff());
@@ -163,9 +163,9 @@ SolveStatus ChainSystem::solve(int N, double eta, double a)
         // axis n: FiberStepper::move).
         for (int i = 0; i < N; ++i)
         {
-            vs_[i] = planar.inPlane(vs_[i]);
-            ws_[i] = planar.alongNormal(ws_[i]);
-            Xs_[i] = planar.inPlane(Xs_[i]);
+            planar.keepInPlane(vs_[i]);
+            planar.keepAlongNormal(ws_[i]);
+            planar.keepInPlane(Xs_[i]);
         }
     }
 

@@ -28,7 +28,10 @@ Description
     The OpenFOAM layer switches it on for a mesh with empty patches (one
     cell thick): n is the empty direction of mesh.solutionD(), a coordinate
     axis, for which both projections are exact (a component set to zero):
-    a direction in the plane stays in it bit for bit.
+    a direction in the plane stays in it bit for bit. The code projects
+    with keepInPlane and keepAlongNormal, which leave a vector that is
+    already there untouched: a problem that is planar anyway gives the
+    same bits as in 3-D mode.
 
 Usage
     StepperSettings set;  set.planar = PlanarMode(Vector3(0, 0, 1));
@@ -73,6 +76,25 @@ struct PlanarMode
     Vector3 alongNormal(const Vector3& u) const
     {
         return u.dot(n)*n;
+    }
+
+    //- Project u into the plane where it has a normal part (a vector in
+    //  the plane is left as it is, bit for bit: no signed zero changes)
+    void keepInPlane(Vector3& u) const
+    {
+        if (u.dot(n) != 0)
+        {
+            u = inPlane(u);
+        }
+    }
+
+    //- Project u onto the normal where it has an in-plane part (likewise)
+    void keepAlongNormal(Vector3& u) const
+    {
+        if (inPlane(u).squaredNorm() != 0)
+        {
+            u = alongNormal(u);
+        }
     }
 };
 

@@ -38,6 +38,7 @@ Description
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 using namespace fiberCore;
@@ -92,6 +93,12 @@ public:
     }
 };
 
+//- The same bits (signed zeros included)
+bool sameBits(const Vector3& a, const Vector3& b)
+{
+    return std::memcmp(a.data(), b.data(), 3*sizeof(double)) == 0;
+}
+
 } // End anonymous namespace
 
 
@@ -109,6 +116,20 @@ TEST(PlanarMode, AxisProjectionsAreExact)
     EXPECT_EQ(an[0], 0.0);
     EXPECT_EQ(an[1], 0.0);
     EXPECT_EQ(an[2], u[2]);
+
+    // keepInPlane, keepAlongNormal: a vector already there keeps its bits
+    // (a signed zero included); one that is not is projected
+    Vector3 q(-0.0, 2.5, 0.0), r(0.0, -0.0, -1.5);
+    const Vector3 q0 = q, r0 = r;
+    pm.keepInPlane(q);
+    pm.keepAlongNormal(r);
+    EXPECT_TRUE(sameBits(q, q0));
+    EXPECT_TRUE(sameBits(r, r0));
+    Vector3 u1 = u, u2 = u;
+    pm.keepInPlane(u1);
+    pm.keepAlongNormal(u2);
+    EXPECT_EQ(u1, ip);
+    EXPECT_EQ(u2, an);
 
     // A general normal: to round-off
     const PlanarMode g(Vector3(1, 2, 3));
@@ -448,13 +469,15 @@ TEST(PlanarChain, PlanarProblemIsUnchangedBitForBit)
         }
         for (std::size_t k = 0; k < A.p.size(); ++k)
         {
-            EXPECT_EQ(A.p[k], B.p[k]);
-            EXPECT_EQ(A.v[k], B.v[k]);
-            EXPECT_EQ(A.w[k], B.w[k]);
+            EXPECT_TRUE(sameBits(A.p[k], B.p[k]));
+            EXPECT_TRUE(sameBits(A.v[k], B.v[k]));
+            EXPECT_TRUE(sameBits(A.w[k], B.w[k]));
+            EXPECT_TRUE(sameBits(A.vHist[k], B.vHist[k]));
+            EXPECT_TRUE(sameBits(A.wHist[k], B.wHist[k]));
         }
         for (std::size_t h = 0; h < A.x.size(); ++h)
         {
-            EXPECT_EQ(A.x[h], B.x[h]);
+            EXPECT_TRUE(sameBits(A.x[h], B.x[h]));
         }
     }
 }
