@@ -72,12 +72,13 @@ void Foam::fiberChainMap::readChain(const label fiberId, const word& cloudName)
 }
 
 
-void Foam::fiberChainMap::projectDirections
+bool Foam::fiberChainMap::projectDirections
 (
     const label fiberId,
     const word& cloudName
 )
 {
+    bool projected = false;
     // Only a direction with an out-of-plane part is touched: the core keeps
     // a direction in the plane exactly (a coordinate-axis normal), so this
     // acts on seeded or written input only, never on round-off of a step
@@ -103,7 +104,9 @@ void Foam::fiberChainMap::projectDirections
         maxOutOfPlane_ = max(maxOutOfPlane_, mag(pn)/p.norm());
         p = q;
         ++nProjected_;
+        projected = true;
     }
+    return projected;
 }
 
 
@@ -175,7 +178,8 @@ void Foam::fiberChainMap::addChain
 (
     const fiberCore::Vector3& x0,
     const fiberCore::FiberMaterial& m,
-    const label fiberId
+    const label fiberId,
+    const bool toPlane
 )
 {
     const int f = fibers_.addFiber(x0, dirs_, lengths_, m, fiberId);
@@ -203,6 +207,7 @@ void Foam::fiberChainMap::addChain
             fibers_.wHist[k] = toEigen(s.wHist());
         }
         segs_.push_back(chain_[i]);
+        toPlane_.push_back(toPlane);
         family_.push_back(s.family());
         familyIndex_.push_back(s.familyIndex());
     }
@@ -368,6 +373,7 @@ void Foam::fiberChainMap::gather
     fibers_.segOffset.assign(1, 0);
     fibers_.nextId = 0;
     segs_.clear();
+    toPlane_.clear();
     family_.clear();
     familyIndex_.clear();
     forEachChain
@@ -382,13 +388,20 @@ void Foam::fiberChainMap::gather
                 chain_.push_back(byFiber_[j].s);
             }
             readChain(fiberId, cloud.name());
-            if (planar_.on())
-            {
-                projectDirections(fiberId, cloud.name());
-            }
+            const bool projected =
+                planar_.on() && projectDirections(fiberId, cloud.name());
 
+            // A projected chain: in the plane of its reference segment's
+            // centre (not of its start hinge along the old direction)
             const label ref = referenceSegment();
-            const fiberCore::Vector3 x0 = firstHinge(ref);
+            const fiberCore::Vector3 x0 = projected
+              ? firstHinge
+                (
+                    chain_[ref]->position()
+                  - 0.5*lengths_[ref]*toFoam(dirs_[ref].normalized()),
+                    dirs_, lengths_, ref
+                )
+              : firstHinge(ref);
             xform_.assign(chain_.size(), -1);
             if (rotational_)
             {
@@ -399,18 +412,20 @@ void Foam::fiberChainMap::gather
             m.d = chain_[0]->diameter();
             m.E = E;
             m.sigmaU = sigmaU;
-            addChain(x0, m, fiberId);
+            addChain(x0, m, fiberId, projected);
         }
     );
     fibers_.nextId = std::max(fibers_.nextId, long(nextFiberId));
     orderByCell();
 
-    if (nProjected_ > nProjectedLogged_)
+    if (nProjected_ > 0 && nProjectedLogged_ == 0)
     {
+        // Once (the start's gather and the first step's see the same
+        // input)
         Info<< "fiberCloud " << cloud.name() << ": planar mode: "
-            << nProjected_ - nProjectedLogged_ << " segment directions with"
-            << " an out-of-plane part (largest |p.n| " << maxOutOfPlane_
-            << ") projected into the plane" << endl;
+            << nProjected_ << " segment directions with an out-of-plane"
+            << " part (largest |p.n| " << maxOutOfPlane_ << ") projected"
+            << " into the plane" << endl;
         nProjectedLogged_ = nProjected_;
     }
 }
@@ -440,10 +455,11 @@ Foam::label Foam::fiberChainMap::scatter(Cloud<fiberSegment>& cloud)
             );
 
             // 2-D (one cell thick, empty patches): the centre stays in the
-            // mesh's plane
+            // mesh's plane (planar mode: a chain whose directions were
+            // projected in this gather moves onto its plane once)
             for (direction cmpt = 0; cmpt < vector::nComponents; ++cmpt)
             {
-                if (D[cmpt] == -1)
+                if (D[cmpt] == -1 && !toPlane_[k])
                 {
                     c[cmpt] = s.position()[cmpt];
                 }

@@ -37,8 +37,11 @@ Description
     directions into the plane, the rates v, vHist into it and w, wHist
     onto its normal, where they are not there already (only input that was
     seeded or written out of the plane: the core keeps the plane exactly,
-    docs/model.md "2-D planar mode"), and says so in the log. A direction
-    along the normal stops the run.
+    docs/model.md "2-D planar mode"), and says so in the log (once); such a
+    chain is rebuilt in the plane of its reference segment's centre, and
+    scatter moves its segments onto that plane (once: afterwards they keep
+    their out-of-plane coordinate as above). A direction along the normal
+    stops the run.
 
     Fibers are stepped and tracked in the order of the cell of their
     segment 0 (mesh data of neighbouring fibers stays in cache; no result
@@ -98,8 +101,13 @@ class fiberChainMap
         //- 2-D planar mode (off on a 3-D mesh)
         const fiberCore::PlanarMode planar_;
 
-        //- Planar mode: segments projected into the plane so far (and in
-        //  the last gather), largest out-of-plane part of a direction
+        //- Planar mode, per segment: its fiber's directions were projected
+        //  in this gather (scatter then moves the segment onto the plane
+        //  of the chain instead of keeping its out-of-plane coordinate)
+        std::vector<char> toPlane_;
+
+        //- Planar mode: segments projected into the plane so far (and at
+        //  the one log line), largest out-of-plane part of a direction
         label nProjected_;
         label nProjectedLogged_;
         scalar maxOutOfPlane_;
@@ -140,15 +148,18 @@ class fiberChainMap
         //  chain_ into the frame of segment ref (xform_), dirs_ mapped
         void unwrapRotational(const fiberCore::Vector3& x0, const label ref);
 
-        //- Planar mode: project dirs_ (and count) into the plane
-        void projectDirections(const label fiberId, const word& cloudName);
+        //- Planar mode: project dirs_ (and count) into the plane; true if
+        //  one had an out-of-plane part
+        bool projectDirections(const label fiberId, const word& cloudName);
 
         //- Add chain_ as a fiber, with the rates, history and family
+        //  (toPlane: see toPlane_)
         void addChain
         (
             const fiberCore::Vector3& x0,
             const fiberCore::FiberMaterial& m,
-            const label fiberId
+            const label fiberId,
+            const bool toPlane
         );
 
         //- Fill order_ by the cell of each fiber's segment 0

@@ -2,7 +2,10 @@
 """Invariants of the 2-D contact case at every written time (argument 3:
 the variant, for the messages):
 - every direction in the plane: |p_z| <= 1e-12 (planar mode: exactly 0);
-- every centre in the mid-plane z0 = 0.25: |c_z - z0| <= tolX;
+- every centre in the mid-plane z0 = 0.25: |c_z - z0| <= tolX (variant
+  "tilted": all centres of a fiber in one plane within tolX, that plane
+  within 0.5 a of z0, and the log says once that the seeded
+  directions were projected);
 - every chain closed: |x_i + l_i p_i - x_{i+1}| <= tolX, x_i the written
   startHinge = c_i - (l_i/2) p_i of the particle;
 - total length and the fibers conserved, nothing parked (status <= 1);
@@ -61,11 +64,17 @@ for t in ts[1:]:
     p, l, x = c["direction"], c["length"], c["startHinge"]
     ids, idx = c["fiberId"].astype(int), c["segmentIndex"].astype(int)
     pz = np.abs(p[:, 2]).max()
-    cz = np.abs(x[:, 2] + 0.5 * l * p[:, 2] - z0).max()
+    czs = x[:, 2] + 0.5 * l * p[:, 2]
+    cz = np.abs(czs - z0).max()
     gap = 0.0
     for f in set(ids):
         k = np.where(ids == f)[0]
         k = k[np.argsort(idx[k])]
+        if variant == "tilted":
+            spread = czs[k].max() - czs[k].min()
+            if spread > tolX or abs(czs[k[0]] - z0) > 0.5 * a:
+                failures.append(f"time {t}: fiber {f}: centres z {czs[k]}")
+            cz = 0.0
         if (idx[k] != np.arange(len(k))).any():
             failures.append(f"time {t}: fiber {f} has segments {idx[k]}")
             continue
@@ -93,6 +102,9 @@ for t in ts[1:]:
     if (c["status"] > 1).any():
         failures.append(f"time {t}: {(c['status'] > 1).sum()} segments parked")
 log = open(f"{case}/log.fiberFoam").read()
+nProjected = len(re.findall(r"projected into the plane", log))
+if nProjected != (1 if variant == "tilted" else 0):
+    failures.append(f"the log says {nProjected} times that directions were projected")
 contacts = [int(m) for m in re.findall(r"contacts (\d+)", log)]
 walls = [int(m) for m in re.findall(r"\+ (\d+) wall", log)]
 print(f"twoDContact {variant}: {len(ts) - 1} times, {nFibers0} fibers, "

@@ -21,7 +21,12 @@ Argument 3, "crossing": add two pairs whose axes cross (a T whose stem
 went through the bar, and an overlap of two ends: full overlap at the
 start) and use a soft law (Bev 2: the full-overlap push is 55 Aev; with the default Bev 10
 it is 4.9e8 Aev and flings the pair away). Planar mode pushes them apart in
-the plane; in 3-D the push is along p_A x p_B = +-z."""
+the plane; in 3-D the push is along p_A x p_B = +-z.
+
+Argument 3, "tilted": the 30 fibers of the first case seeded out of the
+plane (p_z = +-0.06, as a random3D seeding or a 2-D run written before the
+planar mode would give): the first step projects them into the plane of
+each fiber's first segment centre."""
 import sys
 
 import numpy as np
@@ -31,6 +36,7 @@ from fiberCases import makeCase, cloudDict, straight, segDist
 
 case = sys.argv[1]
 crossing = len(sys.argv) > 3 and sys.argv[3] == "crossing"
+tilted = len(sys.argv) > 3 and sys.argv[3] == "tilted"
 z0, L, n, d = 0.25, 0.2, 4, 0.02
 a = d / 2
 rng = np.random.default_rng(9)
@@ -82,6 +88,11 @@ contact = "excludedVolume nu 1; shearRateRef 1;"
 if crossing:
     fibers += crossed
     contact += " Bev 2;"
+if tilted:
+    # Out of the plane by p_z = +-0.06 (hinges 0.3 a apart in z), the
+    # centres in the mid-plane
+    for f, h in enumerate(fibers):
+        h[:, 2] += (1 - 2 * (f % 2)) * 0.3 * a * (np.arange(n + 1) - 0.5 * n)
 cloud = cloudDict("flow simpleShear; shearRate 1; nu 1;",
                   material="rho 1; E 2e4; sigmaU 1e9;",
                   bending="linearHinge implicit true;",
