@@ -16,7 +16,11 @@ Foam::fiberChainMap::fiberChainMap(const fvMesh& mesh)
     mesh_(mesh),
     shifts_(periodicTransforms(mesh)),
     rotational_(anyRotates(shifts_)),
-    isOutlet_(mesh.boundaryMesh().size(), false)
+    isOutlet_(mesh.boundaryMesh().size(), false),
+    planar_(planarMode(mesh)),
+    nProjected_(0),
+    nProjectedLogged_(0),
+    maxOutOfPlane_(0)
 {
     // Until the cloud sets them: every patch of type "patch"
     forAll(mesh.boundaryMesh(), patchi)
@@ -73,6 +77,44 @@ void Foam::fiberChainMap::readChain(const label fiberId, const word& cloudName)
         dirs_.push_back(toEigen(s.direction()));
         lengths_.push_back(s.length());
     }
+}
+
+
+bool Foam::fiberChainMap::projectDirections
+(
+    const label fiberId,
+    const word& cloudName
+)
+{
+    bool projected = false;
+    // Only a direction with an out-of-plane part is touched: the core keeps
+    // a direction in the plane exactly (a coordinate-axis normal), so this
+    // acts on seeded or written input only, never on round-off of a step
+    for (label i = 0; i < label(dirs_.size()); ++i)
+    {
+        fiberCore::Vector3& p = dirs_[i];
+        const double pn = p.dot(planar_.n);
+        if (pn == 0)
+        {
+            continue;
+        }
+        const fiberCore::Vector3 q = planar_.inPlane(p);
+        if (!(q.norm() > 1e-6*p.norm()))
+        {
+            FatalErrorInFunction
+                << "Fiber " << fiberId << " of cloud " << cloudName
+                << ", segment " << i << ": direction " << toFoam(p)
+                << " is normal to the plane of the 2-D mesh (empty"
+                << " direction " << toFoam(planar_.n) << "): a 2-D run needs"
+                << " fibers in the plane (seed them with randomPlanar or"
+                << " in-plane hinges)" << exit(FatalError);
+        }
+        maxOutOfPlane_ = max(maxOutOfPlane_, mag(pn)/p.norm());
+        p = q;
+        ++nProjected_;
+        projected = true;
+    }
+    return projected;
 }
 
 
@@ -144,7 +186,8 @@ void Foam::fiberChainMap::addChain
 (
     const fiberCore::Vector3& x0,
     const fiberCore::FiberMaterial& m,
-    const label fiberId
+    const label fiberId,
+    const bool toPlane
 )
 {
     const int f = fibers_.addFiber(x0, dirs_, lengths_, m, fiberId);
@@ -172,10 +215,25 @@ void Foam::fiberChainMap::addChain
             fibers_.wHist[k] = toEigen(s.wHist());
         }
         segs_.push_back(chain_[i]);
+        toPlane_.push_back(toPlane);
         family_.push_back(s.family());
         familyIndex_.push_back(s.familyIndex());
     }
     fibers_.hasHistory[f] = chain_[0]->hasHistory() ? 1 : 0;
+
+    if (planar_.on())
+    {
+        // Rates and history as the planar solve gives them (where they are
+        // not: written by a 3-D run): v in the plane, w along the normal
+        for (label i = 0; i < label(chain_.size()); ++i)
+        {
+            const int k = k0 + i;
+            planar_.keepInPlane(fibers_.v[k]);
+            planar_.keepInPlane(fibers_.vHist[k]);
+            planar_.keepAlongNormal(fibers_.w[k]);
+            planar_.keepAlongNormal(fibers_.wHist[k]);
+        }
+    }
 }
 
 
@@ -263,6 +321,24 @@ void Foam::fiberChainMap::leaveThroughBoundary(fiberSegment& s, const point& c)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+fiberCore::PlanarMode Foam::fiberChainMap::planarMode(const polyMesh& mesh)
+{
+    // solutionD: -1 for the direction of the empty patches (one cell thick)
+    const Vector<label>& D = mesh.solutionD();
+    label nEmpty = 0;
+    fiberCore::Vector3 n = fiberCore::Vector3::Zero();
+    for (direction cmpt = 0; cmpt < vector::nComponents; ++cmpt)
+    {
+        if (D[cmpt] == -1)
+        {
+            ++nEmpty;
+            n[cmpt] = 1;
+        }
+    }
+    return nEmpty == 1 ? fiberCore::PlanarMode(n) : fiberCore::PlanarMode();
+}
+
+
 fiberCore::Vector3 Foam::fiberChainMap::firstHinge
 (
     const point& startHinge,
@@ -305,6 +381,7 @@ void Foam::fiberChainMap::gather
     fibers_.segOffset.assign(1, 0);
     fibers_.nextId = 0;
     segs_.clear();
+    toPlane_.clear();
     family_.clear();
     familyIndex_.clear();
     forEachChain
@@ -319,9 +396,20 @@ void Foam::fiberChainMap::gather
                 chain_.push_back(byFiber_[j].s);
             }
             readChain(fiberId, cloud.name());
+            const bool projected =
+                planar_.on() && projectDirections(fiberId, cloud.name());
 
+            // A projected chain: in the plane of its reference segment's
+            // centre (not of its start hinge along the old direction)
             const label ref = referenceSegment();
-            const fiberCore::Vector3 x0 = firstHinge(ref);
+            const fiberCore::Vector3 x0 = projected
+              ? firstHinge
+                (
+                    chain_[ref]->position()
+                  - 0.5*lengths_[ref]*toFoam(dirs_[ref].normalized()),
+                    dirs_, lengths_, ref
+                )
+              : firstHinge(ref);
             xform_.assign(chain_.size(), -1);
             if (rotational_)
             {
@@ -332,11 +420,22 @@ void Foam::fiberChainMap::gather
             m.d = chain_[0]->diameter();
             m.E = E;
             m.sigmaU = sigmaU;
-            addChain(x0, m, fiberId);
+            addChain(x0, m, fiberId, projected);
         }
     );
     fibers_.nextId = std::max(fibers_.nextId, long(nextFiberId));
     orderByCell();
+
+    if (nProjected_ > 0 && nProjectedLogged_ == 0)
+    {
+        // Once (the start's gather and the first step's see the same
+        // input)
+        Info<< "fiberCloud " << cloud.name() << ": planar mode: "
+            << nProjected_ << " segment directions with an out-of-plane"
+            << " part (largest |p.n| " << maxOutOfPlane_ << ") projected"
+            << " into the plane" << endl;
+        nProjectedLogged_ = nProjected_;
+    }
 }
 
 
@@ -372,10 +471,11 @@ Foam::label Foam::fiberChainMap::scatter
             );
 
             // 2-D (one cell thick, empty patches): the centre stays in the
-            // mesh's plane
+            // mesh's plane (planar mode: a chain whose directions were
+            // projected in this gather moves onto its plane once)
             for (direction cmpt = 0; cmpt < vector::nComponents; ++cmpt)
             {
-                if (D[cmpt] == -1)
+                if (D[cmpt] == -1 && !toPlane_[k])
                 {
                     c[cmpt] = s.position()[cmpt];
                 }

@@ -32,6 +32,17 @@ Description
     removed. In a 2-D mesh (empty patches) the centres keep their
     out-of-plane coordinate.
 
+    2-D planar mode (planarMode(mesh): on for a mesh with one empty
+    direction, the plane's normal that direction): gather projects the
+    directions into the plane, the rates v, vHist into it and w, wHist
+    onto its normal, where they are not there already (only input that was
+    seeded or written out of the plane: the core keeps the plane exactly,
+    docs/model.md "2-D planar mode"), and says so in the log (once); such a
+    chain is rebuilt in the plane of its reference segment's centre, and
+    scatter moves its segments onto that plane (once: afterwards they keep
+    their out-of-plane coordinate as above). A direction along the normal
+    stops the run.
+
     Fibers are stepped and tracked in the order of the cell of their
     segment 0 (mesh data of neighbouring fibers stays in cache; no result
     depends on it).
@@ -50,6 +61,7 @@ SourceFiles
 #include "periodicShifts.H"
 #include "fiberCrossingRecords.H"
 #include "state/FiberSet.H"
+#include "geometry/PlanarMode.H"
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -96,6 +108,19 @@ class fiberChainMap
         //- The ids of the fibers with a segment parked beyond a boundary
         //  that is no outlet, after the last scatter
         std::vector<label> parked_;
+        //- 2-D planar mode (off on a 3-D mesh)
+        const fiberCore::PlanarMode planar_;
+
+        //- Planar mode, per segment: its fiber's directions were projected
+        //  in this gather (scatter then moves the segment onto the plane
+        //  of the chain instead of keeping its out-of-plane coordinate)
+        std::vector<char> toPlane_;
+
+        //- Planar mode: segments projected into the plane so far (and at
+        //  the one log line), largest out-of-plane part of a direction
+        label nProjected_;
+        label nProjectedLogged_;
+        scalar maxOutOfPlane_;
 
 
         // Workspace (kept between steps)
@@ -133,12 +158,18 @@ class fiberChainMap
         //  chain_ into the frame of segment ref (xform_), dirs_ mapped
         void unwrapRotational(const fiberCore::Vector3& x0, const label ref);
 
+        //- Planar mode: project dirs_ (and count) into the plane; true if
+        //  one had an out-of-plane part
+        bool projectDirections(const label fiberId, const word& cloudName);
+
         //- Add chain_ as a fiber, with the rates, history and family
+        //  (toPlane: see toPlane_)
         void addChain
         (
             const fiberCore::Vector3& x0,
             const fiberCore::FiberMaterial& m,
-            const label fiberId
+            const label fiberId,
+            const bool toPlane
         );
 
         //- Fill order_ by the cell of each fiber's segment 0
@@ -161,6 +192,17 @@ public:
 
 
     // Member Functions
+
+        //- The 2-D planar mode of a mesh: on with the normal e_k when
+        //  exactly one direction k is empty (solutionD()[k] == -1), else
+        //  off
+        static fiberCore::PlanarMode planarMode(const polyMesh& mesh);
+
+        //- This mesh's planar mode
+        const fiberCore::PlanarMode& planar() const
+        {
+            return planar_;
+        }
 
         //- The first hinge x_0 of a chain of directions dirs and lengths
         //  from the start hinge of its segment ref (the chain the cloud

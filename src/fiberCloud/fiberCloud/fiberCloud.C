@@ -22,6 +22,7 @@
 #include "wallModel.H"
 #include "breakageModel.H"
 #include "integrate/FiberStepper.H"
+#include "coreVectors.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -241,14 +242,29 @@ void Foam::fiberCloud::readProperties()
 
     guard_.reset(new fiberStepGuard(dict, name()));
 
+    // 2-D mesh (one cell thick, empty patches): the planar mode of the
+    // chain solve (docs/model.md "2-D planar mode")
+    fiberCore::StepperSettings settings =
+        integrator_->settings(bending_->settings());
+    settings.planar = fiberChainMap::planarMode(mesh_);
+    if (settings.planar.on())
+    {
+        Info<< "fiberCloud " << name() << ": 2-D mesh (empty direction "
+            << toFoam(settings.planar.n) << "): planar mode, forces in the"
+            << " plane, moments and angular velocities along its normal,"
+            << " contact normals in the plane" << nl << endl;
+    }
+    else if (mesh_.nSolutionD() < 2)
+    {
+        WarningInFunction
+            << "Cloud " << name() << ": the mesh has " << mesh_.nSolutionD()
+            << " solution direction(s): no planar mode (it needs exactly"
+            << " one empty direction); the fibers move in 3-D with their"
+            << " centres held in the mesh's empty directions" << endl;
+    }
     stepper_.reset
     (
-        new fiberCore::FiberStepper
-        (
-            hydrodynamics_->core(),
-            integrator_->settings(bending_->settings()),
-            16
-        )
+        new fiberCore::FiberStepper(hydrodynamics_->core(), settings, 16)
     );
 }
 
@@ -294,6 +310,12 @@ void Foam::fiberCloud::start()
         state_.time(), mesh_.time().deltaTValue()
     );
     lengthStart_ = totalLength();
+    if (map_->planar().on())
+    {
+        // Contact (and wall) normals in the plane, after the contact law
+        // was set up
+        contact_->setPlanar(map_->planar());
+    }
     if (orientations_->on())
     {
         orientations_->write(map_->fibers(), state_.time());
@@ -706,7 +728,7 @@ void Foam::fiberCloud::writeFields() const
         // leaves this time without its completion marker)
         guard_->checkInvariants
         (
-            *this, map_->shifts(), lengthStart_, lengthOut_
+            *this, map_->shifts(), map_->planar(), lengthStart_, lengthOut_
         );
     }
     Cloud<fiberSegment>::writeFields();

@@ -7,6 +7,7 @@
 #include "fiberCloud.H"
 #include "fiberChainMap.H"
 #include "fiberChainOrder.H"
+#include "coreVectors.H"
 #include "flowProviderModel.H"
 #include "bendingModel.H"
 #include "contactModel.H"
@@ -378,10 +379,12 @@ void Foam::fiberStepGuard::checkInvariants
 (
     const fiberCloud& cloud,
     const UList<periodicTransform>& shifts,
+    const fiberCore::PlanarMode& planar,
     const scalar lengthStart,
     const scalar lengthOut
 ) const
 {
+    const vector normal = toFoam(planar.n);
     std::vector<const fiberSegment*> segs;
     segs.reserve(cloud.size());
     scalar total = 0;
@@ -401,6 +404,17 @@ void Foam::fiberStepGuard::checkInvariants
               + Foam::name(s.segmentIndex()) + " has "
               + (finite ? "a direction of length "
                   + Foam::name(mag(s.direction())) : string("non-finite fields"))
+            );
+        }
+        if (planar.on() && mag(s.direction() & normal) > 1e-12)
+        {
+            violation
+            (
+                "at the write of time " + cloud.time().timeName()
+              + ": fiber " + Foam::name(s.fiberId()) + ", segment "
+              + Foam::name(s.segmentIndex()) + " leaves the plane of the 2-D"
+              + " mesh: its direction has " + Foam::name(s.direction() & normal)
+              + " along the normal"
             );
         }
     }

@@ -37,6 +37,8 @@ Description
         flow in one step (advection itself is exact at any step).
     At every write (the particles):
       - finite positions and fields, unit directions (|p| - 1 < 1e-9);
+      - in the 2-D planar mode, directions in the plane (|p.n| <= 1e-12:
+        the planar mode keeps them there exactly, docs/model.md);
       - closed chains: consecutive segments of a fiber meet to within
         1e-8 l, directly or across a cyclic pair (tracking places each
         centre within 1e-9 l of its target; parked segments, status >= 2,
@@ -65,6 +67,7 @@ SourceFiles
 #include "dictionary.H"
 #include "integrate/FiberStepper.H"
 #include "periodicShifts.H"
+#include "geometry/PlanarMode.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -193,6 +196,7 @@ public:
         (
             const fiberCloud& cloud,
             const UList<periodicTransform>& shifts,
+            const fiberCore::PlanarMode& planar,
             const scalar lengthStart,
             const scalar lengthOut
         ) const;
