@@ -7,7 +7,7 @@
 #include "contactModel.H"
 #include "frictionModel.H"
 #include "wallModel.H"
-#include "geometry/ClosestPoints.H"
+#include "neighbour/SplitFamily.H"
 #include <map>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -25,7 +25,8 @@ Foam::fiberContactManager::fiberContactManager
     friction_(friction),
     wall_(wall),
     nContacts_(0),
-    nWallContacts_(0)
+    nWallContacts_(0),
+    nExcluded_(1)
 {}
 
 
@@ -50,20 +51,42 @@ fiberCore::PeriodicBox Foam::fiberContactManager::periodicBox
             << " across it would not be found): switch the contact model off"
             << exit(FatalError);
     }
+    // The axis-aligned translations set the box; the others must be their
+    // compositions (two periodic directions: the map lists the diagonal
+    // sums too), which the box's minimum image already covers
     fiberCore::PeriodicBox box;
     for (const periodicTransform& T : shifts)
     {
         const vector& s = T.s;
         const direction k = findMax(cmptMag(s));
-        if (mag(s) - mag(s[k]) > 1e-9*mag(s))
+        if (mag(s) - mag(s[k]) <= 1e-9*mag(s))
+        {
+            box.periodic[k] = true;
+            box.length[k] = mag(s);
+        }
+    }
+    for (const periodicTransform& T : shifts)
+    {
+        const vector& s = T.s;
+        bool composed = true;
+        for (direction k = 0; k < vector::nComponents; ++k)
+        {
+            composed = composed
+             && (
+                    mag(s[k]) <= 1e-9*mag(s)
+                 || (
+                        box.periodic[k]
+                     && mag(mag(s[k]) - box.length[k]) <= 1e-9*mag(s)
+                    )
+                );
+        }
+        if (!composed)
         {
             FatalErrorInFunction
                 << "Cloud " << cloudName_ << ": contacts across the cyclic"
                 << " translation " << s << " (not along an axis) are not"
                 << " supported" << exit(FatalError);
         }
-        box.periodic[k] = true;
-        box.length[k] = mag(s);
     }
     return box;
 }
@@ -107,12 +130,13 @@ void Foam::fiberContactManager::start
     const label nEx = contact_.nExcluded() > 0
         ? contact_.nExcluded() : (lMin < cutoff ? 2 : 1);
 
-    const fiberCore::PeriodicBox box(periodicBox(shifts, rotational));
+    box_ = periodicBox(shifts, rotational);
+    nExcluded_ = nEx;
     try
     {
         verlet_.reset
         (
-            new fiberCore::VerletList(cutoff, contact_.skin(aMax), box, nEx)
+            new fiberCore::VerletList(cutoff, contact_.skin(aMax), box_, nEx)
         );
     }
     catch (const std::exception& e)
@@ -137,8 +161,8 @@ void Foam::fiberContactManager::updateFamilies
     std::vector<label>& familyIndex
 ) const
 {
-    // The family ends when, for every cut hinge, the segments on either
-    // side are farther apart than the contact cut-off
+    // A family ends when no pair that its exclusion hides is within the
+    // contact cut-off: the pairs then switch on at zero force
     std::map<label, std::vector<int>> members;
     for (int f = 0; f < all.nFibers(); ++f)
     {
@@ -149,31 +173,23 @@ void Foam::fiberContactManager::updateFamilies
         }
     }
     const fiberCore::ExcludedVolume& ev = contact_.parameters().ev;
+    std::vector<int> first;
     for (const auto& entry : members)
     {
-        bool apart = true;
+        first.clear();
         for (const int f : entry.second)
         {
-            const int kLast = all.segBegin(f + 1) - 1;
-            for (const int g : entry.second)
-            {
-                const int kFirst = all.segBegin(g);
-                if (familyIndex[kFirst] != familyIndex[kLast] + 1)
-                {
-                    continue;
-                }
-                const fiberCore::ClosestPoints c = fiberCore::closestPoints
-                (
-                    all.segment(f, kLast), all.segment(g, kFirst)
-                );
-                const double a = 0.5*all.material[f].d;
-                if (c.G.norm() < ev.cutoffDistance(a, a, a))
-                {
-                    apart = false;
-                }
-            }
+            first.push_back(familyIndex[all.segBegin(f)]);
         }
-        if (apart)
+        const double a = 0.5*all.material[entry.second[0]].d;
+        if
+        (
+            fiberCore::familySeparated
+            (
+                all, entry.second, first, nExcluded_,
+                ev.cutoffDistance(a, a, a), box_
+            )
+        )
         {
             for (const int f : entry.second)
             {

@@ -16,9 +16,11 @@ Description
     Both pieces keep the pre-split fiber id as their "family" and their
     segment index in it, and the neighbour search sees them as that one
     fiber, so the pair across the cut stays excluded like the hinge
-    neighbours it was; the family ends once every cut pair is farther
-    apart than the contact cut-off (updateFamilies, before each step's
-    loads).
+    neighbours it was; the family ends once every pair that this hides
+    (segments of two pieces at most nExcluded apart in the family) is
+    farther apart than the contact cut-off, measured between the periodic
+    images that the search pairs (fiberCore::familySeparated;
+    updateFamilies, before each step's loads).
 
     The neighbour list is rebuilt on the first step and on the step after
     every write (requestRebuild), as a restart from that write does: both
@@ -79,6 +81,11 @@ class fiberContactManager
         //- Per segment: the family it joins if its fiber is cut now
         std::vector<label> joinFamily_;
         std::vector<label> joinIndex_;
+
+        //- The neighbour search's periodic box and same-fiber exclusion
+        //  (the family test measures what the search hides)
+        fiberCore::PeriodicBox box_;
+        int nExcluded_;
 
 
     // Private Member Functions
