@@ -8,6 +8,7 @@
 #include "fiberContactManager.H"
 #include "fiberProgressLog.H"
 #include "fiberOrientationRecords.H"
+#include "fiberBreakageRecords.H"
 #include "fiberEulerianFields.H"
 #include "HashSet.H"
 #include "MinMax.H"
@@ -125,6 +126,7 @@ void Foam::fiberCloud::readProperties()
     (
         new fiberOrientationRecords(mesh_.time(), name(), orientationInterval)
     );
+    breakageRecords_.reset(new fiberBreakageRecords(mesh_.time(), name()));
 
     stepper_.reset
     (
@@ -290,7 +292,7 @@ void Foam::fiberCloud::stopOnFailure
 }
 
 
-void Foam::fiberCloud::breakFibers()
+void Foam::fiberCloud::breakFibers(const scalar t)
 {
     fiberCore::FiberSet& all = map_->fibers();
     const long firstNew = all.nextId;
@@ -298,13 +300,16 @@ void Foam::fiberCloud::breakFibers()
     {
         contacts_->beforeBreakage(all, map_->family(), map_->familyIndex());
     }
-    const label cuts = breakage_->breakFibers(all, state_.totalSteps());
+    std::vector<fiberCore::HingeCut> cuts;
+    const label nCuts =
+        breakage_->breakAndRecord(all, state_.totalSteps(), cuts);
     state_.nextFiberId() = all.nextId;
-    if (cuts == 0)
+    if (nCuts == 0)
     {
         return;
     }
-    state_.nBroken() += cuts;
+    state_.nBroken() += nCuts;
+    breakageRecords_->write(cuts, t);
     map_->forgetOrder();
     if (contacts_->active())
     {
@@ -333,7 +338,7 @@ void Foam::fiberCloud::fiberStep(const scalar t0, const scalar dt)
     tp = profile_.start();
     if (breakage_->active())
     {
-        breakFibers();
+        breakFibers(t0 + dt);
     }
     nFibersNow_ = map_->fibers().nFibers();
     nSegmentsNow_ = map_->fibers().nSegments();

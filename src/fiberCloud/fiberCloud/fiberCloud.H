@@ -160,6 +160,7 @@ class fiberChainMap;
 class fiberContactManager;
 class fiberProgressLog;
 class fiberOrientationRecords;
+class fiberBreakageRecords;
 
 /*---------------------------------------------------------------------------*\
                          Class fiberCloud Declaration
@@ -202,6 +203,7 @@ class fiberCloud
         std::unique_ptr<fiberContactManager> contacts_;
         std::unique_ptr<fiberProgressLog> log_;
         std::unique_ptr<fiberOrientationRecords> orientations_;
+        std::unique_ptr<fiberBreakageRecords> breakageRecords_;
 
         //- Fibers and segments of the last step
         label nFibersNow_;
@@ -242,8 +244,9 @@ class fiberCloud
             const scalar dt
         ) const;
 
-        //- Cut the fibers the breakage model breaks
-        void breakFibers();
+        //- Cut the fibers the breakage model breaks (at the end of a step
+        //  that ends at time t: the breakage event log)
+        void breakFibers(const scalar t);
 
         //- After a case step: orientation records and the progress line
         void report(const label nSub, const label removedBefore);

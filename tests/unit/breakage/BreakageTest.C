@@ -192,3 +192,117 @@ TEST(Breakage, SplitKeepsGeometryAndBookkeeping)
         EXPECT_LT((fs.x[i] - x[i]).norm(), 1e-14);
     }
 }
+
+
+TEST(Breakage, CutRecords)
+{
+    // Fiber 0 (id 0): straight, no cut. Fiber 1 (id 1): hinges 1 and 3
+    // above theta_crit = 2 sigmaU l_h/(E d) = 0.2 (l_h = 1), hinge 2 and 4
+    // below. Fiber 2 (id 2): hinge 1 above.
+    const double d = 1.0, E = 1e3, sigmaU = 1e2;
+    const FiberMaterial m{d, E, sigmaU};
+    FiberSet fs;
+    fs.addStraightFiber(Vector3(-5, 0, 0), Vector3(0, 1, 0), 3, 3, m);
+    fs.addFiber(Vector3(0, 0, 1),
+        {{1, 0, 0}, {1, 0.3, 0}, {1, 0.4, 0}, {1, 0.9, 0}, {1, 0.95, 0}},
+        {1, 1, 1, 1, 1}, m);
+    fs.addFiber(Vector3(0, 5, 0), {{0, 0, 1}, {0, 1, 1}}, {1, 1}, m);
+    const double thc = criticalAngle(sigmaU, 1.0, E, d);
+    ASSERT_DOUBLE_EQ(thc, 0.2);
+    std::vector<double> theta1;
+    for (int h = 1; h < 5; ++h)
+    {
+        theta1.push_back(fs.hingeAngle(1, h));
+    }
+    ASSERT_GT(theta1[0], thc);
+    ASSERT_LT(theta1[1], thc);
+    ASSERT_GT(theta1[2], thc);
+    ASSERT_LT(theta1[3], thc);
+    const Vector3 xh1 = fs.x[fs.hingeBegin(1) + 1];
+    const Vector3 xh3 = fs.x[fs.hingeBegin(1) + 3];
+    const double theta2 = fs.hingeAngle(2, 1);
+
+    // The same cuts with and without records
+    FiberSet plain = fs;
+    HingeBreakage brk(1);
+    std::vector<HingeCut> cuts;
+    EXPECT_EQ(brk.check(fs, 7, &cuts), 3);
+    EXPECT_EQ(brk.check(plain, 7), 3);
+    EXPECT_EQ(fs.x, plain.x);
+    EXPECT_EQ(fs.id, plain.id);
+    EXPECT_EQ(fs.segOffset, plain.segOffset);
+    ASSERT_EQ(cuts.size(), size_t(3));
+
+    // In the order of the fibers before, hinges ascending
+    EXPECT_EQ(cuts[0].parentId, 1);
+    EXPECT_EQ(cuts[0].hinge, 1);
+    EXPECT_EQ(cuts[1].parentId, 1);
+    EXPECT_EQ(cuts[1].hinge, 3);
+    EXPECT_EQ(cuts[2].parentId, 2);
+    EXPECT_EQ(cuts[2].hinge, 1);
+    EXPECT_EQ(cuts[0].theta, theta1[0]);            // the compared values
+    EXPECT_EQ(cuts[1].theta, theta1[2]);
+    EXPECT_EQ(cuts[2].theta, theta2);
+    for (const HingeCut& c : cuts)
+    {
+        EXPECT_EQ(c.thetaCrit, thc);
+        EXPECT_GT(c.theta, c.thetaCrit);
+    }
+    EXPECT_EQ(cuts[0].x, xh1);
+    EXPECT_EQ(cuts[1].x, xh3);
+
+    // Children: the final pieces on either side, which exist; the pieces
+    // of fiber 1 are [0], [1 2], [3 4] at fiber indices 1, 2, 3
+    ASSERT_EQ(fs.nFibers(), 6);
+    EXPECT_EQ(cuts[0].childIds[0], fs.id[1]);
+    EXPECT_EQ(cuts[0].childIds[1], fs.id[2]);
+    EXPECT_EQ(cuts[1].childIds[0], fs.id[2]);
+    EXPECT_EQ(cuts[1].childIds[1], fs.id[3]);
+    EXPECT_EQ(cuts[2].childIds[0], fs.id[4]);
+    EXPECT_EQ(cuts[2].childIds[1], fs.id[5]);
+    EXPECT_EQ(fs.nSegments(2), 2);
+    std::set<long> children;
+    for (const HingeCut& c : cuts)
+    {
+        children.insert(c.childIds[0]);
+        children.insert(c.childIds[1]);
+        EXPECT_NE(c.childIds[0], c.parentId);
+    }
+    EXPECT_EQ(children.size(), size_t(5));
+
+    // Not a check step: no records
+    std::vector<HingeCut> none;
+    EXPECT_EQ(HingeBreakage(2).check(fs, 7, &none), 0);
+    EXPECT_TRUE(none.empty());
+}
+
+
+TEST(Breakage, FindCutsOfAnyLaw)
+{
+    // A law that cuts with splitFiber on its own: the records from the
+    // pieces, theta_crit not known (NaN)
+    const FiberMaterial m{1.0, 1e3, 1e2};
+    FiberSet fs;
+    fs.addFiber(Vector3(0, 0, 0), {{1, 0, 0}, {1, 1, 0}, {0, 1, 0}},
+        {1, 2, 1}, m, 7);
+    fs.addStraightFiber(Vector3(0, 0, 4), Vector3(1, 0, 0), 2, 2, m, 9);
+    const std::vector<long> ids = fs.id;
+    const std::vector<int> offsets = fs.segOffset;
+    const double th2 = fs.hingeAngle(0, 2);
+    const Vector3 x2 = fs.x[2];
+    fs.splitFiber(0, 2);
+    std::vector<HingeCut> cuts;
+    EXPECT_EQ(findCuts(ids, offsets, fs, cuts), size_t(1));
+    ASSERT_EQ(cuts.size(), size_t(1));
+    EXPECT_EQ(cuts[0].parentId, 7);
+    EXPECT_EQ(cuts[0].hinge, 2);
+    EXPECT_EQ(cuts[0].childIds[0], fs.id[0]);
+    EXPECT_EQ(cuts[0].childIds[1], fs.id[1]);
+    EXPECT_EQ(cuts[0].theta, th2);
+    EXPECT_TRUE(std::isnan(cuts[0].thetaCrit));
+    EXPECT_EQ(cuts[0].x, x2);
+    // Nothing cut: nothing found; a mismatch is an error
+    std::vector<HingeCut> none;
+    EXPECT_EQ(findCuts(fs.id, fs.segOffset, fs, none), size_t(0));
+    EXPECT_THROW(findCuts({7}, {0, 3}, fs, none), std::invalid_argument);
+}

@@ -37,6 +37,8 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
 #include "state/FiberSet.H"
+#include "breakage/HingeBreakage.H"
+#include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -101,6 +103,20 @@ public:
             fiberCore::FiberSet& fibers,
             const label step
         ) const = 0;
+
+        //- breakFibers, and one record per cut appended to cuts (the
+        //  breakage event log): the cut fiber's id, the ids of the pieces
+        //  on either side, the hinge index, theta, theta_crit and the
+        //  hinge position. This default finds the cuts from the pieces
+        //  (fiberCore::findCuts: any law that cuts with
+        //  FiberSet::splitFiber) and reports theta_crit as NaN; a law that
+        //  knows its critical angle overrides it
+        virtual label breakAndRecord
+        (
+            fiberCore::FiberSet& fibers,
+            const label step,
+            std::vector<fiberCore::HingeCut>& cuts
+        ) const;
 };
 
 

@@ -75,6 +75,17 @@ public:
     {
         return breakage_.check(fibers, step);
     }
+
+    //- The same cuts, recorded with theta_crit
+    label breakAndRecord
+    (
+        fiberCore::FiberSet& fibers,
+        const label step,
+        std::vector<fiberCore::HingeCut>& cuts
+    ) const override
+    {
+        return breakage_.check(fibers, step, &cuts);
+    }
 };
 
 
