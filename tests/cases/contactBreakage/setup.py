@@ -1,17 +1,19 @@
 #!/usr/bin/python3
 """The contactBreakage case: flexible fibers in simple shear u = (gdot y, 0, 0)
-between two walls at rest (y = +-H, wallPatches), periodic (cyclic) in x
-and z. The fibers start near the compression axis (1, -1, 0)/sqrt(2) of
-the shear, buckle and break at many hinges, also while they straddle the
-periodic faces (a piece is then rebuilt in the other periodic image).
+(gdot 1) between two walls at rest (y = +-1.5, wallPatches), in a box
+4 x 3 x 2 periodic (cyclic) in x and z: closed, no fiber can leave. The
+fibers start near the compression axis (1, -1, 0)/sqrt(2) of the shear,
+buckle and break at many hinges, also while they straddle the periodic
+faces (a piece is then rebuilt in the other periodic image).
 Contacts (excludedVolume), Coulomb friction, breakage (criticalAngle, every
 step), implicit linearHinge bending and AB2 are all on.
 
-Fibers: NF straight-ish 5-segment fibers, L uniform in [2, 3] (segments
+Fibers: 120 straight-ish 5-segment fibers, L uniform in [2, 3] (segments
 0.4-0.6, d 0.1: l > (2 + hc) a, nExcluded 1), a small zigzag (0.02 rad) so
 that they buckle, placed without overlap (axis distance >= 1.05 d) by random
 sequential addition with a fixed seed.
-Material: E 300, sigmaU 6: theta_crit = 2 sigmaU l_h/(E d) = 0.16-0.24 rad."""
+Material: E 300, sigmaU 6: theta_crit = 2 sigmaU l_h/(E d) = 0.16-0.24 rad.
+dt 0.005 (gdot dt 0.005), 400 steps, clouds written every 10 steps."""
 import sys
 
 import numpy as np
