@@ -162,6 +162,7 @@ class fiberProgressLog;
 class fiberOrientationRecords;
 class fiberStepGuard;
 class fiberCrossingRecords;
+class fiberBreakageRecords;
 
 /*---------------------------------------------------------------------------*\
                          Class fiberCloud Declaration
@@ -215,6 +216,7 @@ class fiberCloud
         //- The fibers seen parked beyond a boundary that is no outlet in
         //  this run (warned once, at the first)
         labelHashSet everParked_;
+        std::unique_ptr<fiberBreakageRecords> breakageRecords_;
 
         //- Fibers and segments of the last step
         label nFibersNow_;
@@ -258,8 +260,9 @@ class fiberCloud
             const scalar dt
         ) const;
 
-        //- Cut the fibers the breakage model breaks
-        void breakFibers();
+        //- Cut the fibers the breakage model breaks (at the end of a step
+        //  that ends at time t: the breakage event log)
+        void breakFibers(const scalar t);
 
         //- After a case step: orientation records and the progress line
         void report(const label nSub, const label removedBefore);
