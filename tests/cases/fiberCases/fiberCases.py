@@ -136,7 +136,7 @@ def readField(path):
 def readCloud(case, time):
     d = f"{case}/{time}/lagrangian/fiberCloud"
     names = ["fiberId", "segmentIndex", "direction", "length", "diameter",
-             "startHinge", "status", "hingeAngle"]
+             "startHinge", "status", "hingeAngle", "family"]
     return {n: readField(f"{d}/{n}") for n in names if os.path.exists(f"{d}/{n}")}
 
 

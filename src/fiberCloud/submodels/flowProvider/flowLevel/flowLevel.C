@@ -9,6 +9,51 @@
 #include "flowFieldChecks.H"
 #include "OSspecific.H"
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The process-wide settings a Time sets from its controlDict: the write
+//  precision of every stream and the time-name format and precision. A
+//  flow case's Time must not change the fiber case's (pitzDaily's
+//  writePrecision 6 wrote the fiber clouds to 6 digits: chains open by
+//  1e-7 m, lengths off by 3e-8). Kept at construction, restored by restore().
+class timeGlobals
+:
+    public Foam::Time
+{
+public:
+
+    struct saved
+    {
+        unsigned writePrecision;
+        Foam::Time::fmtflags format;
+        int precision;
+    };
+
+    static saved keep()
+    {
+        return {Foam::IOstream::defaultPrecision(), format_, precision_};
+    }
+
+    static void restore(const saved& s)
+    {
+        Foam::IOstream::defaultPrecision(s.writePrecision);
+        Foam::Sout.precision(s.writePrecision);
+        Foam::Serr.precision(s.writePrecision);
+        Foam::Pout.precision(s.writePrecision);
+        Foam::Perr.precision(s.writePrecision);
+        Foam::FatalError().precision(s.writePrecision);
+        Foam::FatalIOError.error::operator()().precision(s.writePrecision);
+        format_ = s.format;
+        precision_ = s.precision;
+    }
+};
+
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::flowLevel::flowLevel
@@ -24,6 +69,7 @@ Foam::flowLevel::flowLevel
     coeffs_(coeffs),
     twoPhase_(false)
 {
+    const timeGlobals::saved fiberCaseSettings = timeGlobals::keep();
     time_.reset
     (
         new Time
@@ -37,6 +83,7 @@ Foam::flowLevel::flowLevel
             false
         )
     );
+    timeGlobals::restore(fiberCaseSettings);
     interp_ = interpolationModel::New(coeffs);
 
     IOobject transportIO
