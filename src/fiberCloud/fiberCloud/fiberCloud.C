@@ -301,9 +301,14 @@ void Foam::fiberCloud::start()
     (
         new fiberContactManager(name(), *contact_, *friction_, *wall_)
     );
+    if (contact_->active())
+    {
+        contactViscosity();
+    }
     contacts_->start
     (
-        map_->fibers(), state_.lRef(), shifts, map_->rotational()
+        map_->fibers(), state_.lRef(), state_.etaRef(), shifts,
+        map_->rotational()
     );
     guard_->start
     (
@@ -321,6 +326,72 @@ void Foam::fiberCloud::start()
     if (orientations_->on())
     {
         orientations_->write(map_->fibers(), state_.time());
+    }
+}
+
+
+void Foam::fiberCloud::contactViscosity()
+{
+    // The flow's dynamic viscosity at every segment centre
+    const fiberCore::FiberSet& all = map_->fibers();
+    std::vector<fiberCore::Vector3> x;
+    std::vector<fiberCore::FlowSample> s;
+    scalarMinMax range;
+    scalar sum = 0;
+    label n = 0;
+    for (int f = 0; f < all.nFibers(); ++f)
+    {
+        const int N = all.nSegments(f);
+        const int k0 = all.segBegin(f);
+        const int h0 = all.hingeBegin(f);
+        x.resize(N);
+        s.resize(N);
+        for (int i = 0; i < N; ++i)
+        {
+            x[i] = all.x[h0 + i] + 0.5*all.l[k0 + i]*all.p[k0 + i];
+        }
+        flowProvider_->setFiber
+        (
+            map_->cells(f), &all.x[h0], &all.p[k0], &all.l[k0]
+        );
+        flowProvider_->sample(x.data(), N, state_.time(), s.data());
+        for (int i = 0; i < N; ++i)
+        {
+            range.add(s[i].eta);
+            sum += s[i].eta;
+        }
+        n += N;
+    }
+    reduce(range, minMaxOp<scalar>());
+    reduce(sum, sumOp<scalar>());
+    reduce(n, sumOp<label>());
+    if (n == 0)
+    {
+        return;
+    }
+
+    // The reference: the mean, fixed at the first start (a restart keeps
+    // it, so its contact law is the uninterrupted run's)
+    if (state_.etaRef() <= 0)
+    {
+        state_.etaRef() = sum/n;
+    }
+    const scalar given = contact_->etaGiven();
+    Info<< "fiberCloud " << name() << ": flow viscosity on the fibers "
+        << range.min() << " .. " << range.max() << " Pa s, mean " << sum/n
+        << "; the contact law uses "
+        << (given > 0 ? given : state_.etaRef()) << " Pa s ("
+        << (given > 0 ? "rho nu of its coefficients" : "the flow's") << ")"
+        << nl << endl;
+    if (given > 0 && (given < 0.5*range.min() || given > 2*range.max()))
+    {
+        WarningInFunction
+            << "Cloud " << name() << ": the contact law's viscosity rho nu = "
+            << given << " Pa s (contact/<model>Coeffs/nu) lies outside the"
+            << " flow's " << range.min() << " .. " << range.max()
+            << " Pa s on the fibers by more than a factor 2: its force scale"
+            << " Aev does not match the drag. Remove nu to take the flow's"
+            << endl;
     }
 }
 

@@ -248,6 +248,11 @@ class fiberCloud
         //- The contact and wall loads of the current geometry
         void contactLoads();
 
+        //- The flow's viscosity on the fibers at the start: the contact
+        //  law's reference (unless the law has its own), with a warning
+        //  when the law's own is far from it
+        void contactViscosity();
+
         //- Advance the fibers from t0 by dt, each sampling the flow
         void step(const scalar t0, const scalar dt);
 

@@ -67,6 +67,10 @@ class fiberCloudState
         //  yet set)
         scalar lRef_;
 
+        //- Reference dynamic viscosity of the contact defaults [Pa s]: the
+        //  flow's on the fibers at the first start (0: not yet set)
+        scalar etaRef_;
+
         //- The clock [s] and the case's deltaT of the last step [s]
         scalar time_;
         scalar lastDeltaT_;
@@ -144,6 +148,11 @@ public:
             scalar& lRef()
             {
                 return lRef_;
+            }
+
+            scalar& etaRef()
+            {
+                return etaRef_;
             }
 
             scalar time() const

@@ -98,6 +98,7 @@ void Foam::fiberContactManager::start
 (
     const fiberCore::FiberSet& all,
     scalar& lRef,
+    const scalar etaRef,
     const UList<periodicTransform>& shifts,
     const bool rotational
 )
@@ -124,7 +125,7 @@ void Foam::fiberContactManager::start
     {
         lRef = lMax;
     }
-    contact_.start(lRef, friction_);
+    contact_.start(lRef, etaRef, friction_);
     const fiberCore::ContactParameters& par = contact_.parameters();
     const scalar cutoff = par.ev.cutoffDistance(aMax, aMax, aMax);
     const label nEx = contact_.nExcluded() > 0
@@ -148,7 +149,9 @@ void Foam::fiberContactManager::start
         << " N, Bev " << par.ev.Bev << ", cutoff " << par.ev.hCut
         << " (axis distance " << cutoff << " m), skin "
         << contact_.skin(aMax) << " m, nExcluded " << nEx << ", lRef "
-        << lRef << " m; overlap at 10 Aev: "
+        << lRef << " m, eta "
+        << (contact_.etaGiven() > 0 ? contact_.etaGiven() : etaRef)
+        << " Pa s; overlap at 10 Aev: "
         << par.ev.overlapUnderLoad(10*par.ev.Aev, aMax) << " m" << nl
         << endl;
 }

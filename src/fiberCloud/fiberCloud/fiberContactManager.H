@@ -117,11 +117,13 @@ public:
     // Member Functions
 
         //- Start the contact model and the neighbour list for these fibers
-        //  (lRef: the reference segment length, set here when 0)
+        //  (lRef: the reference segment length, set here when 0; etaRef:
+        //  the flow's reference dynamic viscosity)
         void start
         (
             const fiberCore::FiberSet& fibers,
             scalar& lRef,
+            const scalar etaRef,
             const UList<periodicTransform>& shifts,
             const bool rotational
         );

@@ -54,7 +54,7 @@ bending { model linearHinge; linearHingeCoeffs { implicit true; } }
 contact
 {
     model excludedVolume;
-    excludedVolumeCoeffs { nu 1e-3; shearRateRef 1000; }
+    excludedVolumeCoeffs { shearRateRef 1000; }    // eta: the flow's
 }
 friction { model coulomb; coulombCoeffs { mu 0.3; } }
 wall { model wallPatches; }

@@ -101,9 +101,23 @@ public:
         }
 
         //- Set the contact law for segments of reference length lRef [m]
-        //  (the core's ContactParameters::defaults where not given), with
-        //  the friction law of the run (started here)
-        virtual void start(const scalar lRef, frictionModel& friction) = 0;
+        //  in a matrix of reference dynamic viscosity etaRef [Pa s] (the
+        //  flow's, unless the law is given its own; the core's
+        //  ContactParameters::defaults where not given), with the friction
+        //  law of the run (started here)
+        virtual void start
+        (
+            const scalar lRef,
+            const scalar etaRef,
+            frictionModel& friction
+        ) = 0;
+
+        //- The dynamic viscosity [Pa s] the law was given in its own
+        //  coefficients (0: none, it takes the flow's)
+        virtual scalar etaGiven() const
+        {
+            return 0;
+        }
 
         //- The contact law (after start)
         const fiberCore::ContactParameters& parameters() const

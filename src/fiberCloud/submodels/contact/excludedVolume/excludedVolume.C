@@ -27,7 +27,8 @@ Foam::contactModels::excludedVolume::excludedVolume(const dictionary& dict, cons
 :
     contactModel(dict, typeName),
     rho_(rho),
-    nu_(coeffs_.getCheck<scalar>("nu", scalarMinMax(VSMALL, GREAT))),
+    nu_(coeffs_.found("nu")
+      ? coeffs_.getCheck<scalar>("nu", scalarMinMax(VSMALL, GREAT)) : 0),
     shearRateRef_
     (
         coeffs_.getCheck<scalar>("shearRateRef", scalarMinMax(VSMALL, GREAT))
@@ -48,8 +49,17 @@ Foam::contactModels::excludedVolume::excludedVolume(const dictionary& dict, cons
       ? coeffs_.getCheck<label>("nExcluded", labelMinMax(1, 100)) : 0)
 {
 
-    Info<< "    excludedVolume: nu " << nu_ << " m^2/s, shearRateRef "
-        << shearRateRef_ << " 1/s, Bev " << Bev_ << ", cutoff " << hCut_;
+    Info<< "    excludedVolume: ";
+    if (nu_ > 0)
+    {
+        Info<< "nu " << nu_ << " m^2/s (given), ";
+    }
+    else
+    {
+        Info<< "viscosity of the flow, ";
+    }
+    Info<< "shearRateRef " << shearRateRef_ << " 1/s, Bev " << Bev_
+        << ", cutoff " << hCut_;
     if (Aev_ > 0)
     {
         Info<< ", Aev " << Aev_ << " N";
@@ -63,10 +73,14 @@ Foam::contactModels::excludedVolume::excludedVolume(const dictionary& dict, cons
 void Foam::contactModels::excludedVolume::start
 (
     const scalar lRef,
+    const scalar etaRef,
     frictionModel& friction
 )
 {
-    par_ = fiberCore::ContactParameters::defaults(rho_*nu_, shearRateRef_, lRef);
+    par_ = fiberCore::ContactParameters::defaults
+    (
+        nu_ > 0 ? rho_*nu_ : etaRef, shearRateRef_, lRef
+    );
     if (Aev_ > 0)
     {
         par_.ev.Aev = Aev_;

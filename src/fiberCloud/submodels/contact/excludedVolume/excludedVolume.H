@@ -12,8 +12,11 @@ Description
     beyond; finite at full overlap. Overlap under a load F:
     delta = (a/Bev) ln(F/Aev) (+ the shift correction).
     The defaults are the core's ContactParameters::defaults with the matrix
-    viscosity eta = rho nu (material rho, the reference kinematic viscosity
-    nu given here) and the REFERENCE shear rate shearRateRef of the case
+    viscosity eta of the flow (the mean over the fibers' segment centres
+    at the start of the first run, kept with lRef across restarts), or
+    eta = rho nu if a kinematic viscosity nu is given here (material rho;
+    the cloud warns when it lies outside the range of the flow's eta on
+    the fibers), and the REFERENCE shear rate shearRateRef of the case
     (wall speed/gap, mean velocity/half-width; never the local rate, which
     is 0 in plug flow and would switch contacts off). lRef is the largest
     segment length of the cloud at the start of the run (kept in
@@ -30,7 +33,7 @@ Usage
         model       excludedVolume;
         excludedVolumeCoeffs
         {
-            nu              1e-3;   // reference kinematic viscosity [m^2/s]
+            // nu           1e-3;   // default: the flow's viscosity
             shearRateRef    10;     // reference shear rate [1/s]
             // Aev  1e-9;  Bev 10;  cutoff 0.69;  skin 5e-6;  nExcluded 1;
         }
@@ -39,7 +42,7 @@ Usage
 
     \table
         Property     | Description                           | Required | Default
-        nu           | reference kinematic viscosity [m^2/s] | yes |
+        nu           | kinematic viscosity of the law [m^2/s] | no | the flow's
         shearRateRef | reference shear rate [1/s]            | yes |
         Aev          | force scale [N]                       | no  | rho nu shearRateRef lRef^2
         Bev          | steepness [-]                         | no  | 10
@@ -97,7 +100,17 @@ public:
     //- Construct from the "contact" dictionary
     excludedVolume(const dictionary& dict, const scalar rho);
 
-    void start(const scalar lRef, frictionModel& friction) override;
+    void start
+    (
+        const scalar lRef,
+        const scalar etaRef,
+        frictionModel& friction
+    ) override;
+
+    scalar etaGiven() const override
+    {
+        return rho_*nu_;
+    }
 
     //- The core's excluded-volume loads with friction
     label addLoads

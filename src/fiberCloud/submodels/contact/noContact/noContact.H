@@ -54,7 +54,7 @@ public:
         return false;
     }
 
-    void start(const scalar, frictionModel&) override
+    void start(const scalar, const scalar, frictionModel&) override
     {}
 
     label addLoads
