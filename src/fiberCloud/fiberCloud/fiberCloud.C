@@ -406,6 +406,7 @@ void Foam::fiberCloud::contactLoads()
     (
         map_->fibers(), map_->family(), map_->familyIndex()
     );
+    guard_->checkOverlap(map_->fibers(), *contact_, state_.time());
 }
 
 

@@ -43,6 +43,9 @@ Foam::fiberStepGuard::fiberStepGuard
     ),
     Uref_(0),
     gdotRef_(0),
+    etaMax_(0),
+    forceBound_(0),
+    overlapBound_(0),
     dtBending_(GREAT),
     dtContact_(GREAT),
     dtChecked_(-1),
@@ -89,12 +92,13 @@ void Foam::fiberStepGuard::scan
     scalar& Umax,
     scalar& gdotMax,
     scalar& etaMin
-) const
+)
 {
     for (size_t q = 0; q < x.size(); ++q)
     {
         Umax = max(Umax, s[q].u.norm());
         etaMin = min(etaMin, s[q].eta);
+        etaMax_ = max(etaMax_, s[q].eta);
         scalar gdot = 2*s[q].Omega.norm();
         if (s[q].hasGradU)
         {
@@ -174,6 +178,46 @@ void Foam::fiberStepGuard::contactLimit
 }
 
 
+void Foam::fiberStepGuard::overlapLimit
+(
+    const fiberCore::FiberSet& all,
+    const contactModel& contact
+)
+{
+    if (!contact.active() || !all.nSegments())
+    {
+        return;
+    }
+    // Ten times the load of a contact that holds the longest fiber still
+    // in the strongest shear (beadChain: (3 pi/2) eta gdot L^2, with the
+    // largest eta and shear rate sampled or the law's shearRateRef), and
+    // at least ten times the documented scale (3 pi/2) N^2 Aev (a uniform
+    // flow has no shear); the overlap grows only with the log of the load
+    scalar Lmax = 0;
+    scalar aMax = 0;
+    int Nmax = 0;
+    for (int f = 0; f < all.nFibers(); ++f)
+    {
+        scalar L = 0;
+        for (int k = all.segBegin(f); k < all.segBegin(f) + all.nSegments(f); ++k)
+        {
+            L += all.l[k];
+        }
+        Lmax = max(Lmax, L);
+        aMax = max(aMax, 0.5*all.material[f].d);
+        Nmax = max(Nmax, all.nSegments(f));
+    }
+    const scalar c = 1.5*constant::mathematical::pi;
+    const scalar gdot = max(gdotRef_, contact.shearRateRef());
+    forceBound_ = 10*c*max
+    (
+        etaMax_*gdot*sqr(Lmax), sqr(scalar(Nmax))*contact.parameters().ev.Aev
+    );
+    overlapBound_ =
+        contact.parameters().ev.overlapUnderLoad(forceBound_, aMax);
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::fiberStepGuard::start
@@ -248,14 +292,21 @@ void Foam::fiberStepGuard::start
     contactLimit(all, contact, radius);
     reduce(Uref_, maxOp<scalar>());
     reduce(gdotRef_, maxOp<scalar>());
+    reduce(etaMax_, maxOp<scalar>());
+    overlapLimit(all, contact);
 
     Info<< "fiberCloud " << cloudName_ << ": guard: U_ref " << Uref_
         << " m/s, shear rate ref " << gdotRef_ << " 1/s (sampled), explicit"
         << " limits: bending "
         << (dtBending_ < GREAT ? Foam::name(dtBending_) + " s" : "none")
         << ", contact "
-        << (dtContact_ < GREAT ? Foam::name(dtContact_) + " s" : "none")
-        << nl << endl;
+        << (dtContact_ < GREAT ? Foam::name(dtContact_) + " s" : "none");
+    if (forceBound_ > 0)
+    {
+        Info<< "; overlap bound " << overlapBound_ << " m (contact force "
+            << forceBound_ << " N)";
+    }
+    Info<< nl << endl;
     checkTimeStep(dt);
 }
 
@@ -372,6 +423,42 @@ void Foam::fiberStepGuard::checkFiber
             return;
         }
     }
+}
+
+
+void Foam::fiberStepGuard::checkOverlap
+(
+    const fiberCore::FiberSet& all,
+    const contactModel& contact,
+    const scalar t0
+) const
+{
+    const fiberCore::LargestContact& c = contact.largest();
+    if (forceBound_ <= 0 || c.fN <= forceBound_)
+    {
+        return;
+    }
+    const int fi = all.fiberOf(c.i);
+    const int fj = all.fiberOf(c.j);
+    const scalar a = 0.5*all.material[fi].d;
+    violation
+    (
+        "fiber " + Foam::name(label(all.id[fi])) + ", segment "
+      + Foam::name(c.i - all.segBegin(fi)) + " and fiber "
+      + Foam::name(label(all.id[fj])) + ", segment "
+      + Foam::name(c.j - all.segBegin(fj)) + ", step from time "
+      + Foam::name(t0) + ": contact force " + Foam::name(c.fN)
+      + " N, overlap " + Foam::name
+        (
+            contact.parameters().ev.overlapUnderLoad(c.fN, a)
+        )
+      + " m, beyond the bound " + Foam::name(overlapBound_) + " m (force "
+      + Foam::name(forceBound_) + " N: ten times the load of a contact that"
+      + " holds the longest fiber in the strongest shear). Fibers that"
+      + " overlap this deep at the start were seeded crossing (fiberSeed's"
+      + " generated packings keep them apart); later, the contact is"
+      + " stiffer than the step: reduce deltaT, or soften it (smaller Bev)"
+    );
 }
 
 

@@ -34,7 +34,12 @@ Description
         more than twice the largest transient seen; the blow-ups the guard
         is for are beyond 1e3 (issue 9: 3e5 m/s in a flow of 10 m/s);
       - a segment centre moves less than jumpFraction L relative to the
-        flow in one step (advection itself is exact at any step).
+        flow in one step (advection itself is exact at any step);
+      - the largest normal force of the step's pair contacts stays within
+        F_b = 10 max((3 pi/2) eta_max gdot L_max^2, (3 pi/2) N^2 Aev), the
+        overlap within delta(F_b) (docs/model.md "Overlap bound for a
+        per-step guard": fibers seeded crossing, a contact too stiff for
+        the step).
     At every write (the particles):
       - finite positions and fields, unit directions (|p| - 1 < 1e-9);
       - in the 2-D planar mode, directions in the plane (|p.n| <= 1e-12:
@@ -99,9 +104,16 @@ class fiberStepGuard
         //- Largest centre jump per step, fraction of L
         const scalar jumpFraction_;
 
-        //- Largest |u| [m/s] and shear rate [1/s] sampled so far
+        //- Largest |u| [m/s], shear rate [1/s] and viscosity [Pa s]
+        //  sampled so far
         scalar Uref_;
         scalar gdotRef_;
+        scalar etaMax_;
+
+        //- The overlap bound: the largest normal contact force [N] and the
+        //  overlap it reaches [m] (0: no contact law)
+        scalar forceBound_;
+        scalar overlapBound_;
 
         //- The explicit limits [s] (GREAT: none) and what set them
         scalar dtBending_;
@@ -131,7 +143,7 @@ class fiberStepGuard
             scalar& Umax,
             scalar& gdotMax,
             scalar& etaMin
-        ) const;
+        );
 
         //- The explicit bending limit of fiber f with viscosity eta
         scalar bendingLimit
@@ -150,6 +162,15 @@ class fiberStepGuard
             const fiberCore::FiberSet& fibers,
             const contactModel& contact,
             const scalar radius
+        );
+
+        //- The overlap bound (docs/model.md "Overlap bound for a per-step
+        //  guard"), after the
+        //  flow was sampled
+        void overlapLimit
+        (
+            const fiberCore::FiberSet& fibers,
+            const contactModel& contact
         );
 
 
@@ -179,6 +200,15 @@ public:
 
         //- Check deltaT against the limits (again when it changed)
         void checkTimeStep(const scalar dt);
+
+        //- After the contact loads of the step from t0: the deepest
+        //  contact against the overlap bound
+        void checkOverlap
+        (
+            const fiberCore::FiberSet& fibers,
+            const contactModel& contact,
+            const scalar t0
+        ) const;
 
         //- After fiber f's step from t0 by dt with the stepper
         void checkFiber

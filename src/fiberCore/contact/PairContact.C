@@ -162,7 +162,8 @@ int fiberCore::addContactLoads
     const std::vector<Vector3>& w,
     const std::vector<NeighbourPair>& pairs,
     const ContactParameters& par,
-    SegmentLoads& loads
+    SegmentLoads& loads,
+    LargestContact* largest
 )
 {
     const bool moving = !v.empty() && !w.empty();
@@ -186,6 +187,10 @@ int fiberCore::addContactLoads
             // Arms about each start hinge; B's arm uses its shifted hinge
             loads.add(pr.i, pc.point - A.x0, -pc.force);
             loads.add(pr.j, pc.point - B.x0, pc.force);
+            if (largest && pc.fN > largest->fN)
+            {
+                *largest = {pc.fN, pr.i, pr.j};
+            }
         }
     }
     return nActive;

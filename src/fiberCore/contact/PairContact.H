@@ -179,7 +179,15 @@ PairContact pairContact
 //  about each segment's start hinge). v and w are per-segment start-hinge
 //  and angular velocities of the last solve; empty means at rest (no
 //  friction). Pairs beyond the cut-off add nothing. Returns the number of
-//  active contacts.
+//  active contacts; largest (if given) gets the pair with the largest
+//  normal force (for an overlap check: the overlap grows with it).
+struct LargestContact
+{
+    double fN = 0.0;
+    int i = -1;
+    int j = -1;
+};
+
 int addContactLoads
 (
     const std::vector<Segment>& segments,
@@ -187,7 +195,8 @@ int addContactLoads
     const std::vector<Vector3>& w,
     const std::vector<NeighbourPair>& pairs,
     const ContactParameters& par,
-    SegmentLoads& loads
+    SegmentLoads& loads,
+    LargestContact* largest = nullptr
 );
 
 } // End namespace fiberCore

@@ -62,6 +62,10 @@ protected:
     //- The contact law of the run (start)
     fiberCore::ContactParameters par_;
 
+    //- The pair with the largest normal force in the last addLoads (a law
+    //  that does not track it leaves fN 0: no overlap check)
+    mutable fiberCore::LargestContact largest_;
+
 
 public:
 
@@ -123,6 +127,13 @@ public:
         const fiberCore::ContactParameters& parameters() const
         {
             return par_;
+        }
+
+        //- The pair with the largest normal force in the last addLoads
+        //  (segment indices of the FiberSet; fN 0: none tracked)
+        const fiberCore::LargestContact& largest() const
+        {
+            return largest_;
         }
 
         //- The 2-D planar mode (after start): contact normals in the plane

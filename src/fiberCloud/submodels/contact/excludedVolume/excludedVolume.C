@@ -101,7 +101,11 @@ Foam::label Foam::contactModels::excludedVolume::addLoads
     fiberCore::SegmentLoads& loads
 ) const
 {
-    return fiberCore::addContactLoads(segments, v, w, pairs, par_, loads);
+    largest_ = fiberCore::LargestContact();
+    return fiberCore::addContactLoads
+    (
+        segments, v, w, pairs, par_, loads, &largest_
+    );
 }
 
 
