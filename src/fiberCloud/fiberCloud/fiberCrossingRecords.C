@@ -54,24 +54,14 @@ Foam::point Foam::fiberCrossingRecords::centre
 }
 
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::fiberCrossingRecords::fiberCrossingRecords
+Foam::wordRes Foam::fiberCrossingRecords::readOutlets
 (
-    const fvMesh& mesh,
-    const word& cloudName,
     const dictionary& dict,
     const flowProviderModel& flow,
     const scalar t
 )
-:
-    mesh_(mesh),
-    cloudName_(cloudName),
-    isOutlet_(mesh.boundaryMesh().size(), false),
-    nExits_(mesh.boundaryMesh().size(), 0),
-    patchFiles_(mesh.boundaryMesh().size())
 {
-    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
     wordRes names;
     if (dict.readIfPresent("outletPatches", names))
     {
@@ -97,41 +87,171 @@ Foam::fiberCrossingRecords::fiberCrossingRecords
                 isOutlet_[patchi] = true;
             }
         }
+        return names;
     }
-    else
+
+    // The patches of type "patch" with a mean outflow just inside
+    const vectorField& C = mesh_.cellCentres();
+    flow.setFiber(labelUList(), nullptr, nullptr, nullptr);
+    forAll(pbm, patchi)
     {
-        // The patches of type "patch" with a mean outflow just inside
-        const vectorField& C = mesh.cellCentres();
-        flow.setFiber(labelUList(), nullptr, nullptr, nullptr);
-        forAll(pbm, patchi)
+        const polyPatch& pp = pbm[patchi];
+        if (pp.type() != polyPatch::typeName || pp.empty())
         {
-            const polyPatch& pp = pbm[patchi];
-            if (pp.type() != polyPatch::typeName || pp.empty())
+            continue;
+        }
+        std::vector<fiberCore::Vector3> x(pp.size());
+        const labelUList& owner = pp.faceCells();
+        const vectorField::subField Cf = pp.faceCentres();
+        forAll(pp, i)
+        {
+            const point q = Cf[i] + 0.1*(C[owner[i]] - Cf[i]);
+            x[i] = fiberCore::Vector3(q.x(), q.y(), q.z());
+        }
+        std::vector<fiberCore::FlowSample> u(pp.size());
+        flow.sample(x.data(), int(x.size()), t, u.data());
+        const vectorField::subField Sf = pp.faceAreas();
+        scalar flux = 0;
+        scalar mag = 0;
+        forAll(pp, i)
+        {
+            const vector U(u[i].u.x(), u[i].u.y(), u[i].u.z());
+            flux += U & Sf[i];
+            mag += Foam::mag(U)*Foam::mag(Sf[i]);
+        }
+        isOutlet_[patchi] = flux > 1e-9*mag;
+    }
+    return names;
+}
+
+
+void Foam::fiberCrossingRecords::readSurfaces(const dictionary& dict)
+{
+    const dictionary* surfaces = dict.findDict("crossings");
+    if (!surfaces)
+    {
+        return;
+    }
+    for (const entry& e : *surfaces)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(*surfaces)
+                << "crossings: " << e.keyword() << " is not a dictionary"
+                << " { point (x y z); normal (nx ny nz); } or"
+                << " { faceZone <name>; }" << exit(FatalIOError);
+        }
+        const dictionary& d = e.dict();
+        planeNames_.append(e.keyword());
+        if (d.found("faceZone"))
+        {
+            const word zoneName(d.get<word>("faceZone"));
+            const label zonei = mesh_.faceZones().findZoneID(zoneName);
+            if (zonei < 0)
             {
-                continue;
+                FatalIOErrorInFunction(d)
+                    << "crossings " << e.keyword() << ": no faceZone "
+                    << zoneName << " in the mesh; its faceZones: "
+                    << flatOutput(mesh_.faceZones().names()) << nl
+                    << "Make one with topoSet (faceZoneSet)"
+                    << exit(FatalIOError);
             }
-            std::vector<fiberCore::Vector3> x(pp.size());
-            const labelUList& owner = pp.faceCells();
-            const vectorField::subField Cf = pp.faceCentres();
-            forAll(pp, i)
+            const faceZone& z = mesh_.faceZones()[zonei];
+            boundBox bb(boundBox::invertedBox);
+            for (const label facei : z)
             {
-                const point q = Cf[i] + 0.1*(C[owner[i]] - Cf[i]);
-                x[i] = fiberCore::Vector3(q.x(), q.y(), q.z());
+                bb.add(mesh_.points(), mesh_.faces()[facei]);
             }
-            std::vector<fiberCore::FlowSample> u(pp.size());
-            flow.sample(x.data(), int(x.size()), t, u.data());
-            const vectorField::subField Sf = pp.faceAreas();
-            scalar flux = 0;
-            scalar mag = 0;
-            forAll(pp, i)
-            {
-                const vector U(u[i].u.x(), u[i].u.y(), u[i].u.z());
-                flux += U & Sf[i];
-                mag += Foam::mag(U)*Foam::mag(Sf[i]);
-            }
-            isOutlet_[patchi] = flux > 1e-9*mag;
+            planeZones_.append(zonei);
+            zoneBoxes_.append(bb);
+            planePoints_.append(bb.centre());
+            planeNormals_.append(Zero);
+            continue;
+        }
+        const vector n(d.get<vector>("normal"));
+        if (Foam::mag(n) < VSMALL)
+        {
+            FatalIOErrorInFunction(d)
+                << "crossings " << e.keyword() << ": normal is zero"
+                << exit(FatalIOError);
+        }
+        planePoints_.append(d.get<point>("point"));
+        planeNormals_.append(n/Foam::mag(n));
+        planeZones_.append(-1);
+        zoneBoxes_.append(boundBox::invertedBox);
+    }
+    crossed_.setSize(planeNames_.size());
+    planeFiles_.setSize(planeNames_.size());
+    Info<< "    crossing surfaces " << flatOutput(planeNames_) << nl;
+}
+
+
+Foam::label Foam::fiberCrossingRecords::crossing
+(
+    const label j,
+    const point& a,
+    const point& b,
+    point& q
+) const
+{
+    if (planeZones_[j] < 0)
+    {
+        const scalar da = (a - planePoints_[j]) & planeNormals_[j];
+        const scalar db = (b - planePoints_[j]) & planeNormals_[j];
+        q = b - db*planeNormals_[j];
+        return (da < 0 && db >= 0) ? 1 : (da >= 0 && db < 0) ? -1 : 0;
+    }
+    if (a == b || !zoneBoxes_[j].overlaps(boundBox(min(a, b), max(a, b))))
+    {
+        return 0;
+    }
+    // Each face: the path changes side of its plane at a point on it
+    const faceZone& z = mesh_.faceZones()[planeZones_[j]];
+    const pointField& pts = mesh_.points();
+    forAll(z, i)
+    {
+        const label facei = z[i];
+        const vector S = z.flipMap()[i] ? -mesh_.faceAreas()[facei]
+          : mesh_.faceAreas()[facei];
+        const point& c = mesh_.faceCentres()[facei];
+        const scalar da = (a - c) & S;
+        const scalar db = (b - c) & S;
+        const label dir = (da < 0 && db >= 0) ? 1 : (da >= 0 && db < 0) ? -1 : 0;
+        if (!dir)
+        {
+            continue;
+        }
+        const point p = a + (da/(da - db))*(b - a);
+        const pointHit h = mesh_.faces()[facei].nearestPoint(p, pts);
+        if (h.distance() <= 1e-9*Foam::sqrt(Foam::mag(S)))
+        {
+            q = p;
+            return dir;
         }
     }
+    return 0;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::fiberCrossingRecords::fiberCrossingRecords
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    const dictionary& dict,
+    const flowProviderModel& flow,
+    const scalar t
+)
+:
+    mesh_(mesh),
+    cloudName_(cloudName),
+    isOutlet_(mesh.boundaryMesh().size(), false),
+    nExits_(mesh.boundaryMesh().size(), 0),
+    patchFiles_(mesh.boundaryMesh().size())
+{
+    const wordRes names(readOutlets(dict, flow, t));
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
     wordList outlets;
     forAll(pbm, patchi)
     {
@@ -143,35 +263,7 @@ Foam::fiberCrossingRecords::fiberCrossingRecords
     Info<< "    outlet patches " << flatOutput(outlets)
         << (names.size() ? " (outletPatches)" : " (type patch with outflow)")
         << nl;
-
-    const dictionary* planes = dict.findDict("crossings");
-    if (planes)
-    {
-        for (const entry& e : *planes)
-        {
-            if (!e.isDict())
-            {
-                FatalIOErrorInFunction(*planes)
-                    << "crossings: " << e.keyword() << " is not a dictionary"
-                    << " { point (x y z); normal (nx ny nz); }"
-                    << exit(FatalIOError);
-            }
-            const dictionary& d = e.dict();
-            const vector n(d.get<vector>("normal"));
-            if (Foam::mag(n) < VSMALL)
-            {
-                FatalIOErrorInFunction(d)
-                    << "crossings " << e.keyword() << ": normal is zero"
-                    << exit(FatalIOError);
-            }
-            planeNames_.append(e.keyword());
-            planePoints_.append(d.get<point>("point"));
-            planeNormals_.append(n/Foam::mag(n));
-        }
-        crossed_.setSize(planeNames_.size());
-        planeFiles_.setSize(planeNames_.size());
-        Info<< "    crossing planes " << flatOutput(planeNames_) << nl;
-    }
+    readSurfaces(dict);
 }
 
 
@@ -227,8 +319,6 @@ void Foam::fiberCrossingRecords::afterStep
     }
     forAll(planeNames_, j)
     {
-        const point& p0 = planePoints_[j];
-        const vector& n = planeNormals_[j];
         bool any = false;
         for (int f = 0; f < all.nFibers(); ++f)
         {
@@ -238,15 +328,12 @@ void Foam::fiberCrossingRecords::afterStep
             {
                 continue;
             }
-            const point c = centre(all, f);
-            const scalar a = (*old - p0) & n;
-            const scalar b = (c - p0) & n;
-            const label dir = (a < 0 && b >= 0) ? 1 : (a >= 0 && b < 0) ? -1 : 0;
+            point q;
+            const label dir = crossing(j, *old, centre(all, f), q);
             if (!dir || !crossed_[j].insert(2*id + (dir > 0)))
             {
                 continue;
             }
-            const point q = c - b*n;
             OFstream& os = file(planeFiles_, j, planeNames_[j]);
             os  << t << ',' << id << ',' << q.x() << ',' << q.y() << ','
                 << q.z() << ',' << all.contourLength(f) << ','

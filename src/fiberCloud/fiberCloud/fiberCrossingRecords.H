@@ -26,12 +26,17 @@ Description
     at the start time, is positive (outflow). The list is stated in the log
     at start-up.
 
-    Planes (optional dictionary crossings { <name> { point (..); normal
-    (..); } ... }): a fiber crosses when its centre of mass (of the
-    unwrapped chain) changes side between the start and the end of a
-    fiber step; each fiber is recorded once per plane and direction in a
-    run (a fiber that goes back and forth is recorded at most twice; a
-    fiber born by a split in a step is tested from its next step on).
+    Planes and faceZones (optional dictionary crossings { <name> { point
+    (..); normal (..); } <name> { faceZone <zone>; } ... }): a fiber
+    crosses when its centre of mass (of the unwrapped chain) changes side
+    between the start and the end of a fiber step: of the plane, or of one
+    of the zone's faces through that face (the straight path of the centre
+    meets the face; direction +1 along the face's normal in the zone's
+    orientation, flipMap applied). A faceZone bounds the surface (a gate's
+    cross-section, one cavity's entry), a plane spans the domain. Each
+    fiber is recorded once per surface and direction in a run (a fiber
+    that goes back and forth is recorded at most twice; a fiber born by a
+    split in a step is tested from its next step on).
 
 SourceFiles
     fiberCrossingRecords.C
@@ -89,10 +94,12 @@ private:
         //- Per patch: fibers removed there in this run
         labelList nExits_;
 
-        //- The planes
+        //- The surfaces: planes (zone -1: point, unit normal) and faceZones
         wordList planeNames_;
         List<point> planePoints_;
         List<vector> planeNormals_;
+        labelList planeZones_;
+        List<boundBox> zoneBoxes_;
 
         //- Per plane: 2 fiberId + (direction > 0) already recorded
         List<labelHashSet> crossed_;
@@ -110,6 +117,28 @@ private:
         OFstream& file(PtrList<OFstream>& files, const label i, const word& n);
 
         static point centre(const fiberCore::FiberSet& all, const int f);
+
+        //- The outlets: outletPatches, or the "patch" patches with outflow
+        //  sampled at t
+        wordRes readOutlets
+        (
+            const dictionary& dict,
+            const flowProviderModel& flow,
+            const scalar t
+        );
+
+        //- The surfaces of the crossings dictionary
+        void readSurfaces(const dictionary& dict);
+
+        //- Where the centre's path from a to b crosses surface j: the
+        //  direction (+1, -1; 0: no crossing) and the point q
+        label crossing
+        (
+            const label j,
+            const point& a,
+            const point& b,
+            point& q
+        ) const;
 
 
 public:

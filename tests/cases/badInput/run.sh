@@ -291,6 +291,8 @@ bad  contactStiffnessDt  'contactOn; fcp contact/excludedVolumeCoeffs/shearRateR
      'exceeds the explicit limit' 'contact stiffness' 'shearRateRef' 'softer contact'
 bad  overlappingFibers   'printf "9,0.0007,0.0004,0.0005\n9,0.0007,0.0005,0.0005\n9,0.0007,0.0006,0.0005\n" >>constant/fibers.csv; fiberSeed; contactOn' \
      'fiber 0, segment [12] and fiber 9, segment 0' 'beyond the bound' 'seeded crossing' 'reduce deltaT'
+bad  crossingsNoZone     'fcp crossings "{ gate { faceZone nothere; } }"' \
+     'crossings gate: no faceZone nothere' 'its faceZones' 'topoSet'
 warn contactViscosityMismatch 'contactOn; fcp contact/excludedVolumeCoeffs/nu 1e3' \
      'contact law.s viscosity' 'lies outside the flow' 'Remove nu'
 warn unknownKeyword      'fcp logIntervall 10; fcp breakage "{ model criticalAngle; criticalAngleCoeffs { } thetaCrit 0.1; }"' \

@@ -3,7 +3,9 @@
 inlet, not the tangential patch top); fibers 0 and 1 leave, each a row of
 crossings_outlet.csv (x = 1, contour length 0.6, 3 segments); the final
 line counts 2 at outlet; the planes: upstream holds fiber 2 at t ~ 0.5,
-x = -1, mid fiber 1 at t ~ 0.25, x = 0.25, once each. listed (outletPatches
+x = -1, mid fiber 1 at t ~ 0.25, x = 0.25, once each; the faceZone
+lowerGate (x = 0.2, y < 0.1) fiber 1 at t ~ 0.2, upperGate (y > 0.1)
+none. listed (outletPatches
 ("in.*")): the inlet is the outlet; fibers 0 and 1 are parked beyond the
 patch outlet (status 3), kept whole, not counted as left; one warning; the
 progress and final lines count 2 parked; no crossings_outlet.csv."""
@@ -53,6 +55,14 @@ for name, fid, t, x in (("upstream", 2, 0.5, -1.0), ("mid", 1, 0.25, 0.25)):
     if not r or len(r) != 1 or int(r[0]["fiberId"]) != fid or r[0]["direction"] != "1" \
             or abs(float(r[0]["time"]) - t) > 0.021 or abs(float(r[0]["x"]) - x) > 1e-9:
         failures.append(f"default: crossings_{name}.csv {r}: expected fiber {fid} once at t ~ {t}, x {x}")
+r = rows(case, "lowerGate")
+print("default: crossings_lowerGate.csv", r)
+if not r or len(r) != 1 or int(r[0]["fiberId"]) != 1 or r[0]["direction"] != "1" \
+        or abs(float(r[0]["time"]) - 0.2) > 0.021 or abs(float(r[0]["x"]) - 0.2) > 1e-9 \
+        or not -0.5 < float(r[0]["y"]) < 0.1:
+    failures.append(f"default: crossings_lowerGate.csv {r}: expected fiber 1 once at t ~ 0.2, x 0.2, y < 0.1")
+if rows(case, "upperGate"):
+    failures.append(f"default: crossings_upperGate.csv {rows(case, 'upperGate')}: expected no crossing")
 if "no outlet (status 3" in log or "parked beyond non-outlet" in log:
     failures.append("default: a fiber reported parked beyond a boundary that is no outlet")
 

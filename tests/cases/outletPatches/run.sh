@@ -2,18 +2,20 @@
 # outletPatches: the outlets are the patches of type patch with outflow (an
 # inlet and a tangential patch are not), or the list outletPatches; a fiber
 # beyond a boundary that is no outlet is parked (status 3), warned once and
-# counted apart; every fiber removed at an outlet or crossing a plane is a
-# row of postProcessing/fiberCloud/0/crossings_<name>.csv (check.py).
+# counted apart; every fiber removed at an outlet or crossing a plane or a
+# faceZone is a row of postProcessing/fiberCloud/0/crossings_<name>.csv
+# (check.py).
 . "$(dirname "$0")/../caseFunctions.sh" "$1"
 
-requireTools blockMesh fiberSeed fiberFoam
+requireTools blockMesh topoSet fiberSeed fiberFoam
 rm -rf "$runDir" && mkdir -p "$runDir"
 for mode in default listed; do
     extra=""
     [ "$mode" = listed ] && extra="outletPatches (\"in.*\");"
     "$PYTHON" "$testDir/setup.py" "$runDir/$mode" "$testDir/../fiberCases" "$extra" \
         || fail "setup.py $mode"
-    (cd "$runDir/$mode" && blockMesh > log.blockMesh 2>&1 && fiberSeed > log.fiberSeed 2>&1 \
+    (cd "$runDir/$mode" && blockMesh > log.blockMesh 2>&1 && topoSet > log.topoSet 2>&1 \
+        && fiberSeed > log.fiberSeed 2>&1 \
         && fiberFoam > log.fiberFoam 2>&1) || fail "$mode: a run failed (logs in $runDir/$mode)"
 done
 
