@@ -177,6 +177,17 @@ void Foam::fiberCloud::warnUnknownKeywords(const dictionary& dict) const
 }
 
 
+void Foam::fiberCloud::readMaterial(const dictionary& mat)
+{
+    // rho > 0: eta = rho nu must not vanish (singular chain system)
+    rho_ = mat.getCheck<scalar>("rho", scalarMinMax(VSMALL, GREAT));
+    E_ = positive(mat, "E", "[Pa]");
+    sigmaU_ = positive(mat, "sigmaU", "[Pa]");
+    Info<< "    material: rho " << rho_ << " kg/m^3, E " << E_
+        << " Pa, sigmaU " << sigmaU_ << " Pa" << nl;
+}
+
+
 void Foam::fiberCloud::readProperties()
 {
     properties_.reset
@@ -197,13 +208,7 @@ void Foam::fiberCloud::readProperties()
     Info<< "Reading " << dict.name() << nl;
 
     warnUnknownKeywords(dict);
-    const dictionary& mat = dict.subDict("material");
-    // rho > 0: eta = rho nu must not vanish (singular chain system)
-    rho_ = mat.getCheck<scalar>("rho", scalarMinMax(VSMALL, GREAT));
-    E_ = positive(mat, "E", "[Pa]");
-    sigmaU_ = positive(mat, "sigmaU", "[Pa]");
-    Info<< "    material: rho " << rho_ << " kg/m^3, E " << E_
-        << " Pa, sigmaU " << sigmaU_ << " Pa" << nl;
+    readMaterial(dict.subDict("material"));
 
     hydrodynamics_ = hydrodynamicsModel::New(dict);
     flowProvider_ = flowProviderModel::New(dict, mesh_, rho_);
@@ -243,7 +248,12 @@ void Foam::fiberCloud::readProperties()
     breakageRecords_.reset(new fiberBreakageRecords(mesh_.time(), name()));
 
     guard_.reset(new fiberStepGuard(dict, name()));
+    makeStepper();
+}
 
+
+void Foam::fiberCloud::makeStepper()
+{
     // 2-D mesh (one cell thick, empty patches): the planar mode of the
     // chain solve (docs/model.md "2-D planar mode")
     fiberCore::StepperSettings settings =

@@ -235,6 +235,13 @@ class fiberCloud
         //- Read the properties and construct the sub-models
         void readProperties();
 
+        //- The material block: rho, E, sigmaU
+        void readMaterial(const dictionary& mat);
+
+        //- The core's stepper with the integrator's and bending's
+        //  settings, in the planar mode on a 2-D mesh
+        void makeStepper();
+
         //- Warn about the keywords of the properties that no model reads
         void warnUnknownKeywords(const dictionary& dict) const;
 

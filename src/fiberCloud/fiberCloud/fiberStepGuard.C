@@ -462,49 +462,49 @@ void Foam::fiberStepGuard::checkOverlap
 }
 
 
-void Foam::fiberStepGuard::checkInvariants
+void Foam::fiberStepGuard::checkSegment
 (
     const fiberCloud& cloud,
-    const UList<periodicTransform>& shifts,
-    const fiberCore::PlanarMode& planar,
-    const scalar lengthStart,
-    const scalar lengthOut
+    const fiberSegment& s,
+    const fiberCore::PlanarMode& planar
 ) const
 {
-    const vector normal = toFoam(planar.n);
-    std::vector<const fiberSegment*> segs;
-    segs.reserve(cloud.size());
-    scalar total = 0;
-    for (const fiberSegment& s : cloud)
+    const bool finite =
+        std::isfinite(mag(s.position())) && std::isfinite(mag(s.v()))
+     && std::isfinite(mag(s.w())) && std::isfinite(mag(s.direction()));
+    if (!finite || mag(mag(s.direction()) - 1) > 1e-9)
     {
-        segs.push_back(&s);
-        total += s.length();
-        const bool finite =
-            std::isfinite(mag(s.position())) && std::isfinite(mag(s.v()))
-         && std::isfinite(mag(s.w())) && std::isfinite(mag(s.direction()));
-        if (!finite || mag(mag(s.direction()) - 1) > 1e-9)
-        {
-            violation
-            (
-                "at the write of time " + cloud.time().timeName()
-              + ": fiber " + Foam::name(s.fiberId()) + ", segment "
-              + Foam::name(s.segmentIndex()) + " has "
-              + (finite ? "a direction of length "
-                  + Foam::name(mag(s.direction())) : string("non-finite fields"))
-            );
-        }
-        if (planar.on() && mag(s.direction() & normal) > 1e-12)
-        {
-            violation
-            (
-                "at the write of time " + cloud.time().timeName()
-              + ": fiber " + Foam::name(s.fiberId()) + ", segment "
-              + Foam::name(s.segmentIndex()) + " leaves the plane of the 2-D"
-              + " mesh: its direction has " + Foam::name(s.direction() & normal)
-              + " along the normal"
-            );
-        }
+        violation
+        (
+            "at the write of time " + cloud.time().timeName()
+          + ": fiber " + Foam::name(s.fiberId()) + ", segment "
+          + Foam::name(s.segmentIndex()) + " has "
+          + (finite ? "a direction of length "
+              + Foam::name(mag(s.direction())) : string("non-finite fields"))
+        );
     }
+    const vector normal = toFoam(planar.n);
+    if (planar.on() && mag(s.direction() & normal) > 1e-12)
+    {
+        violation
+        (
+            "at the write of time " + cloud.time().timeName()
+          + ": fiber " + Foam::name(s.fiberId()) + ", segment "
+          + Foam::name(s.segmentIndex()) + " leaves the plane of the 2-D"
+          + " mesh: its direction has " + Foam::name(s.direction() & normal)
+          + " along the normal"
+        );
+    }
+}
+
+
+void Foam::fiberStepGuard::checkChains
+(
+    const fiberCloud& cloud,
+    std::vector<const fiberSegment*>& segs,
+    const UList<periodicTransform>& shifts
+) const
+{
     sortIntoChains
     (
         segs,
@@ -545,6 +545,28 @@ void Foam::fiberStepGuard::checkInvariants
             );
         }
     }
+}
+
+
+void Foam::fiberStepGuard::checkInvariants
+(
+    const fiberCloud& cloud,
+    const UList<periodicTransform>& shifts,
+    const fiberCore::PlanarMode& planar,
+    const scalar lengthStart,
+    const scalar lengthOut
+) const
+{
+    std::vector<const fiberSegment*> segs;
+    segs.reserve(cloud.size());
+    scalar total = 0;
+    for (const fiberSegment& s : cloud)
+    {
+        segs.push_back(&s);
+        total += s.length();
+        checkSegment(cloud, s, planar);
+    }
+    checkChains(cloud, segs, shifts);
 
     // The sum of n lengths carries at most n eps of it in roundoff
     reduce(total, sumOp<scalar>());

@@ -80,6 +80,7 @@ namespace Foam
 {
 
 class fiberCloud;
+class fiberSegment;
 class fiberChainMap;
 class flowProviderModel;
 class bendingModel;
@@ -163,6 +164,23 @@ class fiberStepGuard
             const contactModel& contact,
             const scalar radius
         );
+
+        //- One particle at a write: finite, a unit direction, in the plane
+        //  of a 2-D mesh
+        void checkSegment
+        (
+            const fiberCloud& cloud,
+            const fiberSegment& s,
+            const fiberCore::PlanarMode& planar
+        ) const;
+
+        //- Consecutive segments of each fiber meet (sorts segs into chains)
+        void checkChains
+        (
+            const fiberCloud& cloud,
+            std::vector<const fiberSegment*>& segs,
+            const UList<periodicTransform>& shifts
+        ) const;
 
         //- The overlap bound (docs/model.md "Overlap bound for a per-step
         //  guard"), after the
