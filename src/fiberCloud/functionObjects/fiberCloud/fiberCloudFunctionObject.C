@@ -38,21 +38,15 @@ namespace
 }
 
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::functionObjects::fiberCloudFunctionObject::fiberCloudFunctionObject
+void Foam::functionObjects::fiberCloudFunctionObject::checkSerial
 (
     const word& name,
     const Time& runTime,
     const dictionary& dict
-)
-:
-    fvMeshFunctionObject(name, runTime, dict),
-    nSubCycles_(1),
-    maxDeltaT_(GREAT)
+) const
 {
-    // FatalIOError, not FatalError: functionObjectList turns a FatalError
-    // of a construction into a warning and runs the solver without us
     if (Pstream::parRun())
     {
         // Before the cloud is read: each processor would step the pieces
@@ -70,7 +64,16 @@ Foam::functionObjects::fiberCloudFunctionObject::fiberCloudFunctionObject
             << " remove the function object from this run"
             << exit(FatalIOError);
     }
+}
 
+
+void Foam::functionObjects::fiberCloudFunctionObject::checkTransient
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+) const
+{
     const dictionary& ddt = mesh_.schemesDict().subDict("ddtSchemes");
     for (const word key : {"default", "ddt(U)"})
     {
@@ -90,11 +93,15 @@ Foam::functionObjects::fiberCloudFunctionObject::fiberCloudFunctionObject
                 << exit(FatalIOError);
         }
     }
+}
 
-    const word cloudName
-    (
-        dict.getOrDefault<word>("cloud", fiberCloud::defaultName)
-    );
+
+void Foam::functionObjects::fiberCloudFunctionObject::checkLiveProvider
+(
+    const word& name,
+    const word& cloudName
+) const
+{
     const IOdictionary props
     (
         IOobject
@@ -119,6 +126,80 @@ Foam::functionObjects::fiberCloudFunctionObject::fiberCloudFunctionObject
             << " solver the fibers sample the solver's fields: use live"
             << exit(FatalIOError);
     }
+}
+
+
+void Foam::functionObjects::fiberCloudFunctionObject::restoreSolverTime
+(
+    const word& name,
+    const Time& runTime
+)
+{
+    Time& rt = const_cast<Time&>(runTime);
+    const scalar dtName = cloud_->clock() - rt.value();
+    rt.setTime(cloud_->clock(), rt.timeIndex());
+    const bool adjust =
+        rt.controlDict().getOrDefault<bool>("adjustTimeStep", false);
+    if (adjust)
+    {
+        rt.setDeltaT(cloud_->lastDeltaT(), false);
+    }
+    Info<< "fiberCloud " << cloud_->name() << " (function object "
+        << name << "): the solver's time set to the cloud's clock "
+        << full(cloud_->clock()).c_str() << " (time name "
+        << rt.timeName() << ", " << dtName << " s from its value)";
+    if (adjust)
+    {
+        Info<< ", deltaT to " << full(cloud_->lastDeltaT()).c_str();
+    }
+    Info<< nl << endl;
+}
+
+
+void Foam::functionObjects::fiberCloudFunctionObject::warnIfNoFibers
+(
+    const word& name,
+    const Time& runTime,
+    const word& cloudName
+) const
+{
+    if (cloud_->nFibers() == 0)
+    {
+        WarningInFunction
+            << "Function object " << name << " (type fiberCloud): no fibers"
+            << " at time " << runTime.timeName() << " (cloud "
+            << runTime.path()/runTime.timeName()/cloud::prefix/cloudName
+            << "): the solver runs without fibers." << nl
+            << "    Put fibers into the flow case with fiberSeed"
+            << " (system/fiberSeedDict), or remove the function object"
+            << endl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::fiberCloudFunctionObject::fiberCloudFunctionObject
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    nSubCycles_(1),
+    maxDeltaT_(GREAT)
+{
+    // FatalIOError, not FatalError: functionObjectList turns a FatalError
+    // of a construction into a warning and runs the solver without us
+    checkSerial(name, runTime, dict);
+    checkTransient(name, runTime, dict);
+
+    const word cloudName
+    (
+        dict.getOrDefault<word>("cloud", fiberCloud::defaultName)
+    );
+    checkLiveProvider(name, cloudName);
 
     // Fiber steps per solver step: nSubCycles, or more where the solver's
     // step exceeds maxFiberDeltaT
@@ -143,36 +224,9 @@ Foam::functionObjects::fiberCloudFunctionObject::fiberCloudFunctionObject
     // times) and the fibers continue exactly as without the restart
     if (restoreTime && cloud_->restored())
     {
-        Time& rt = const_cast<Time&>(runTime);
-        const scalar dtName = cloud_->clock() - rt.value();
-        rt.setTime(cloud_->clock(), rt.timeIndex());
-        const bool adjust =
-            rt.controlDict().getOrDefault<bool>("adjustTimeStep", false);
-        if (adjust)
-        {
-            rt.setDeltaT(cloud_->lastDeltaT(), false);
-        }
-        Info<< "fiberCloud " << cloud_->name() << " (function object "
-            << name << "): the solver's time set to the cloud's clock "
-            << full(cloud_->clock()).c_str() << " (time name "
-            << rt.timeName() << ", " << dtName << " s from its value)";
-        if (adjust)
-        {
-            Info<< ", deltaT to " << full(cloud_->lastDeltaT()).c_str();
-        }
-        Info<< nl << endl;
+        restoreSolverTime(name, runTime);
     }
-    if (cloud_->nFibers() == 0)
-    {
-        WarningInFunction
-            << "Function object " << name << " (type fiberCloud): no fibers"
-            << " at time " << runTime.timeName() << " (cloud "
-            << runTime.path()/runTime.timeName()/cloud::prefix/cloudName
-            << "): the solver runs without fibers." << nl
-            << "    Put fibers into the flow case with fiberSeed"
-            << " (system/fiberSeedDict), or remove the function object"
-            << endl;
-    }
+    warnIfNoFibers(name, runTime, cloudName);
 
     // Written by write(), after the step: the solver writes its time
     // before the function objects run

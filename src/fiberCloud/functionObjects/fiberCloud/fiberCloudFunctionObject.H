@@ -114,6 +114,43 @@ class fiberCloudFunctionObject
         scalar maxDeltaT_;
 
 
+    // Private Member Functions
+
+        //- Stop (FatalIOError) in a parallel run: the fibers are not
+        //  gathered across processors
+        void checkSerial
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        ) const;
+
+        //- Stop (FatalIOError) in a steady solver (ddtSchemes default or
+        //  ddt(U) steadyState)
+        void checkTransient
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        ) const;
+
+        //- Stop (FatalIOError) unless the flowProvider of
+        //  constant/<cloudName>Properties is live
+        void checkLiveProvider(const word& name, const word& cloudName) const;
+
+        //- A restart: the solver's time (and with adjustTimeStep its
+        //  deltaT) from the cloud's clock
+        void restoreSolverTime(const word& name, const Time& runTime);
+
+        //- Warn when the cloud has no fibers (the solver runs on)
+        void warnIfNoFibers
+        (
+            const word& name,
+            const Time& runTime,
+            const word& cloudName
+        ) const;
+
+
 public:
 
     //- Runtime type information
