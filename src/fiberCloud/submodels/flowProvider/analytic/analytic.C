@@ -22,6 +22,10 @@ namespace flowProviderModels
 
 namespace
 {
+    //- The analytic flows, for messages
+    const char* const flows =
+        "(simpleShear planarExtension uniform rigidRotation)";
+
     fiberCore::Vector3 toEigen(const Foam::vector& v)
     {
         return fiberCore::Vector3(v.x(), v.y(), v.z());
@@ -29,56 +33,42 @@ namespace
 }
 
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::flowProviderModels::analytic::analytic
+Foam::word Foam::flowProviderModels::analytic::requiredKey
 (
-    const dictionary& dict,
-    const fvMesh& mesh,
-    const scalar rho
-)
-:
-    flowProviderModel(dict, typeName, mesh, rho)
+    const word& flow,
+    const word& key,
+    const char* what
+) const
 {
-    static const char* const flows =
-        "(simpleShear planarExtension uniform rigidRotation)";
-    if (!coeffs_.found("flow", keyType::LITERAL))
+    if (!coeffs_.found(key, keyType::LITERAL))
     {
         FatalIOErrorInFunction(coeffs_)
-            << "Keyword flow missing in " << coeffs_.name() << ": one of "
-            << flows << exit(FatalIOError);
+            << "Keyword '" << key << "' missing in " << coeffs_.name()
+            << ": flow " << flow << " needs " << key << ", " << what
+            << exit(FatalIOError);
     }
-    const word flow(coeffs_.get<word>("flow", keyType::LITERAL));
-    // eta = rho nu > 0: a vanishing viscosity makes the chain system
-    // singular
-    const scalar nu
-    (
-        checkedScalarEntry::get
-        (
-            coeffs_, "nu", checkedScalarEntry::positive(),
-            "the matrix's kinematic viscosity [m^2/s] (eta = rho nu)"
-        )
-    );
-    const scalar eta = rho_*nu;
+    return key;
+}
 
-    // A flow's own parameter, with what it is when missing
-    auto need = [&](const word& key, const char* what)
-    {
-        if (!coeffs_.found(key, keyType::LITERAL))
-        {
-            FatalIOErrorInFunction(coeffs_)
-                << "Keyword '" << key << "' missing in " << coeffs_.name()
-                << ": flow " << flow << " needs " << key << ", " << what
-                << exit(FatalIOError);
-        }
-        return key;
-    };
 
+void Foam::flowProviderModels::analytic::selectFlow
+(
+    const word& flow,
+    const scalar eta
+)
+{
     if (flow == "simpleShear")
     {
         const scalar gdot(coeffs_.get<scalar>
         (
-            need("shearRate", "the shear rate [1/s]: u = (shearRate y, 0, 0)")
+            requiredKey
+            (
+                flow,
+                "shearRate",
+                "the shear rate [1/s]: u = (shearRate y, 0, 0)"
+            )
         ));
         flow_.reset(new fiberCore::SimpleShearFlow(gdot, eta));
         Info<< "        simpleShear, shearRate " << gdot;
@@ -87,7 +77,12 @@ Foam::flowProviderModels::analytic::analytic
     {
         const scalar rate(coeffs_.get<scalar>
         (
-            need("rate", "the extension rate [1/s]: u = rate (x, -y, 0)")
+            requiredKey
+            (
+                flow,
+                "rate",
+                "the extension rate [1/s]: u = rate (x, -y, 0)"
+            )
         ));
         flow_.reset(new fiberCore::PlanarExtensionFlow(rate, eta));
         Info<< "        planarExtension, rate " << rate;
@@ -96,7 +91,12 @@ Foam::flowProviderModels::analytic::analytic
     {
         const vector U(coeffs_.get<vector>
         (
-            need("U", "the velocity [m/s], a vector, e.g. U (0.1 0 0);")
+            requiredKey
+            (
+                flow,
+                "U",
+                "the velocity [m/s], a vector, e.g. U (0.1 0 0);"
+            )
         ));
         flow_.reset(new fiberCore::UniformFlow(toEigen(U), eta));
         Info<< "        uniform, U " << U;
@@ -105,8 +105,9 @@ Foam::flowProviderModels::analytic::analytic
     {
         const vector Omega(coeffs_.get<vector>
         (
-            need
+            requiredKey
             (
+                flow,
                 "Omega",
                 "the angular velocity [rad/s], a vector, e.g. Omega (0 0 1);"
             )
@@ -132,6 +133,40 @@ Foam::flowProviderModels::analytic::analytic
             << nl << "Valid flows :" << nl << flows << nl
             << exit(FatalIOError);
     }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::flowProviderModels::analytic::analytic
+(
+    const dictionary& dict,
+    const fvMesh& mesh,
+    const scalar rho
+)
+:
+    flowProviderModel(dict, typeName, mesh, rho)
+{
+    if (!coeffs_.found("flow", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Keyword flow missing in " << coeffs_.name() << ": one of "
+            << flows << exit(FatalIOError);
+    }
+    const word flow(coeffs_.get<word>("flow", keyType::LITERAL));
+    // eta = rho nu > 0: a vanishing viscosity makes the chain system
+    // singular
+    const scalar nu
+    (
+        checkedScalarEntry::get
+        (
+            coeffs_, "nu", checkedScalarEntry::positive(),
+            "the matrix's kinematic viscosity [m^2/s] (eta = rho nu)"
+        )
+    );
+    const scalar eta = rho_*nu;
+
+    selectFlow(flow, eta);
     Info<< ", nu " << nu << " (eta = rho nu = " << eta << " Pa s)" << endl;
 }
 

@@ -72,8 +72,25 @@ class analytic
 :
     public flowProviderModel
 {
-    //- The core flow
-    std::unique_ptr<fiberCore::LinearFlow> flow_;
+    // Private data
+
+        //- The core flow
+        std::unique_ptr<fiberCore::LinearFlow> flow_;
+
+
+    // Private Member Functions
+
+        //- The keyword key of flow's own parameter; stops (FatalIOError,
+        //  saying what it is) when it is missing
+        word requiredKey
+        (
+            const word& flow,
+            const word& key,
+            const char* what
+        ) const;
+
+        //- Read flow's parameters and make flow_ (viscosity eta)
+        void selectFlow(const word& flow, const scalar eta);
 
 
 public:
