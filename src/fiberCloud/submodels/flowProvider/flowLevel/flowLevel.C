@@ -9,6 +9,155 @@
 #include "flowFieldChecks.H"
 #include "OSspecific.H"
 
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::flowLevel::readMesh()
+{
+    const word inst
+    (
+        time_->findInstance
+        (
+            polyMesh::meshSubDir, "points", IOobject::READ_IF_PRESENT
+        )
+    );
+    const fileName points(time_->path()/inst/polyMesh::meshSubDir/"points");
+    if (!isFile(points))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "The flow case " << time_->path() << " (keyword case) has"
+            << " no mesh: no " << polyMesh::meshSubDir/"points" << " in"
+            << " constant or in time " << time_->timeName() << nl
+            << "Mesh it (blockMesh, snappyHexMesh, ...), or name the case"
+            << " the flow was solved in" << exit(FatalIOError);
+    }
+    mesh_.reset
+    (
+        new fvMesh
+        (
+            IOobject
+            (
+                polyMesh::defaultRegion,
+                time_->timeName(),
+                *time_,
+                IOobject::MUST_READ
+            )
+        )
+    );
+}
+
+
+void Foam::flowLevel::readVelocity()
+{
+    const fvMesh& fm = mesh_();
+
+    IOobject Uio
+    (
+        UName_,
+        time_->timeName(),
+        fm,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    );
+    if (!Uio.typeHeaderOk<volVectorField>(true))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "The flow case " << time_->path() << " has no velocity field "
+            << UName_ << " (keyword U, default U) at time "
+            << time_->timeName() << ": no file " << Uio.objectPath() << nl
+            << "Its files there: ";
+        const wordList names(fieldNames());
+        for (const word& n : names)
+        {
+            FatalIOError << n << ' ';
+        }
+        FatalIOError
+            << (names.empty() ? "none" : "") << nl
+            << "Name the velocity field with keyword U, or read another"
+            << " time of the flow case" << exit(FatalIOError);
+    }
+    U_.reset(new volVectorField(Uio, fm));
+}
+
+
+void Foam::flowLevel::checkInputFields() const
+{
+    const fvMesh& fm = mesh_();
+
+    // Before any arithmetic on them (a NaN would stop the run by SIGFPE)
+    const string hint
+    (
+        "The flow case's result at time " + time_->timeName() + " is not"
+        " usable (a diverged or damaged run?): rerun the flow case, or"
+        " read another of its times (frozen: keyword time)"
+    );
+    flowFieldChecks::checkFinite(U_(), U_->objectPath(), hint);
+    if (twoPhase_)
+    {
+        // The mixture reads it (and clips it to [0, 1] at once): checked
+        // first from an unregistered copy
+        IOobject aio
+        (
+            alpha1Name_,
+            time_->timeName(),
+            fm,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        if (aio.typeHeaderOk<volScalarField>(true))
+        {
+            const volScalarField alpha1(aio, fm);
+            flowFieldChecks::checkFinite(alpha1, aio.objectPath(), hint);
+        }
+    }
+}
+
+
+void Foam::flowLevel::deriveFields()
+{
+    const fvMesh& fm = mesh_();
+
+    phi_.reset
+    (
+        new surfaceScalarField
+        (
+            IOobject
+            (
+                "phi",
+                time_->timeName(),
+                fm,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            fvc::flux(U_())
+        )
+    );
+
+    if (twoPhase_)
+    {
+        // interFoam's mixture: reads alpha.<phase1> of this time
+        mixture_.reset(new incompressibleTwoPhaseMixture(U_(), phi_()));
+        eta_.reset(new volScalarField("eta", mixture_->mu()));
+    }
+    else
+    {
+        transport_.reset(new singlePhaseTransportModel(U_(), phi_()));
+        eta_.reset(new volScalarField("eta", rho_*transport_->nu()));
+    }
+    flowFieldChecks::checkFinite
+    (
+        eta_(),
+        time_->path()/time_->constant()/"transportProperties",
+        "The viscosity eta of the flow case at time " + time_->timeName()
+      + " (from the viscosity model of its transportProperties"
+      + (twoPhase_ ? string(" and " + alpha1Name_) : string())
+      + ") is not finite: check the model's coefficients"
+    );
+    Omega_.reset(new volVectorField("Omega", 0.5*fvc::curl(U_())));
+    interp_->update(U_(), Omega_(), eta_());
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::flowLevel::flowLevel
@@ -139,131 +288,11 @@ void Foam::flowLevel::load(const instant& t)
     time_->setTime(t, 0);
     if (!mesh_.valid())
     {
-        const word inst
-        (
-            time_->findInstance
-            (
-                polyMesh::meshSubDir, "points", IOobject::READ_IF_PRESENT
-            )
-        );
-        const fileName points(time_->path()/inst/polyMesh::meshSubDir/"points");
-        if (!isFile(points))
-        {
-            FatalIOErrorInFunction(coeffs_)
-                << "The flow case " << time_->path() << " (keyword case) has"
-                << " no mesh: no " << polyMesh::meshSubDir/"points" << " in"
-                << " constant or in time " << time_->timeName() << nl
-                << "Mesh it (blockMesh, snappyHexMesh, ...), or name the case"
-                << " the flow was solved in" << exit(FatalIOError);
-        }
-        mesh_.reset
-        (
-            new fvMesh
-            (
-                IOobject
-                (
-                    polyMesh::defaultRegion,
-                    time_->timeName(),
-                    *time_,
-                    IOobject::MUST_READ
-                )
-            )
-        );
+        readMesh();
     }
-    const fvMesh& fm = mesh_();
-
-    IOobject Uio
-    (
-        UName_,
-        time_->timeName(),
-        fm,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE
-    );
-    if (!Uio.typeHeaderOk<volVectorField>(true))
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "The flow case " << time_->path() << " has no velocity field "
-            << UName_ << " (keyword U, default U) at time "
-            << time_->timeName() << ": no file " << Uio.objectPath() << nl
-            << "Its files there: ";
-        const wordList names(fieldNames());
-        for (const word& n : names)
-        {
-            FatalIOError << n << ' ';
-        }
-        FatalIOError
-            << (names.empty() ? "none" : "") << nl
-            << "Name the velocity field with keyword U, or read another"
-            << " time of the flow case" << exit(FatalIOError);
-    }
-    U_.reset(new volVectorField(Uio, fm));
-
-    // Before any arithmetic on them (a NaN would stop the run by SIGFPE)
-    const string hint
-    (
-        "The flow case's result at time " + time_->timeName() + " is not"
-        " usable (a diverged or damaged run?): rerun the flow case, or"
-        " read another of its times (frozen: keyword time)"
-    );
-    flowFieldChecks::checkFinite(U_(), U_->objectPath(), hint);
-    if (twoPhase_)
-    {
-        // The mixture reads it (and clips it to [0, 1] at once): checked
-        // first from an unregistered copy
-        IOobject aio
-        (
-            alpha1Name_,
-            time_->timeName(),
-            fm,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        );
-        if (aio.typeHeaderOk<volScalarField>(true))
-        {
-            const volScalarField alpha1(aio, fm);
-            flowFieldChecks::checkFinite(alpha1, aio.objectPath(), hint);
-        }
-    }
-    phi_.reset
-    (
-        new surfaceScalarField
-        (
-            IOobject
-            (
-                "phi",
-                time_->timeName(),
-                fm,
-                IOobject::NO_READ,
-                IOobject::NO_WRITE
-            ),
-            fvc::flux(U_())
-        )
-    );
-
-    if (twoPhase_)
-    {
-        // interFoam's mixture: reads alpha.<phase1> of this time
-        mixture_.reset(new incompressibleTwoPhaseMixture(U_(), phi_()));
-        eta_.reset(new volScalarField("eta", mixture_->mu()));
-    }
-    else
-    {
-        transport_.reset(new singlePhaseTransportModel(U_(), phi_()));
-        eta_.reset(new volScalarField("eta", rho_*transport_->nu()));
-    }
-    flowFieldChecks::checkFinite
-    (
-        eta_(),
-        time_->path()/time_->constant()/"transportProperties",
-        "The viscosity eta of the flow case at time " + time_->timeName()
-      + " (from the viscosity model of its transportProperties"
-      + (twoPhase_ ? string(" and " + alpha1Name_) : string())
-      + ") is not finite: check the model's coefficients"
-    );
-    Omega_.reset(new volVectorField("Omega", 0.5*fvc::curl(U_())));
-    interp_->update(U_(), Omega_(), eta_());
+    readVelocity();
+    checkInputFields();
+    deriveFields();
 }
 
 

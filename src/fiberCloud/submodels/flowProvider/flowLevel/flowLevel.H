@@ -88,6 +88,25 @@ class flowLevel
         bool twoPhase_;
 
 
+    // Private Member Functions
+
+        //- Read the mesh (of constant or the current time; stops when the
+        //  case has none)
+        void readMesh();
+
+        //- Read U of the current time (stops, listing the time's files,
+        //  when it is missing)
+        void readVelocity();
+
+        //- Stop when U or (two phases) alpha of the first phase is not
+        //  finite
+        void checkInputFields() const;
+
+        //- phi, the viscosity eta (checked) and Omega from U; bind the
+        //  interpolation to them
+        void deriveFields();
+
+
 public:
 
     // Constructors
