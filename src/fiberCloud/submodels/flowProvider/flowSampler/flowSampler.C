@@ -221,6 +221,97 @@ void Foam::flowSampler::stopUncovered
 }
 
 
+inline void Foam::flowSampler::advanceToNearestSegment
+(
+    const fiberCore::Vector3& xq,
+    int& k
+) const
+{
+    while
+    (
+        k + 1 < nSeg_
+     && distSqr(xq, x_[k + 1], p_[k + 1], l_[k + 1])
+      < distSqr(xq, x_[k], p_[k], l_[k])
+    )
+    {
+        ++k;
+    }
+}
+
+
+inline Foam::label Foam::flowSampler::sampleFastPath
+(
+    const interpolationModel& a,
+    const fiberCore::Vector3& xq,
+    const point& pt,
+    const label hint,
+    int& k,
+    fiberCore::FlowSample& s,
+    point& at,
+    label& xf
+) const
+{
+    // Fast path: in the previous point's cell, else in the cell of the
+    // point's segment (its particle's cell, same mesh only): bit for bit
+    // the sample of the search in sample() when the point (or its
+    // periodic image) is in that cell
+    label fast = -1;
+    if (hint >= 0 && a.sampleInCell(pt, hint, s))
+    {
+        fast = hint;
+    }
+    else if (sameMesh_ && nSeg_)
+    {
+        advanceToNearestSegment(xq, k);
+        // (an unwrapped point beyond a cyclic patch: its image next to the
+        // segment's cell, the one image in the mesh)
+        if (fiberCells_[k] >= 0)
+        {
+            const label segCell = segmentCell(k);
+            const point im(image(pt, segShift_[k]));
+            if
+            (
+                (segCell != hint || segShift_[k] >= 0)
+             && a.sampleInCell(im, segCell, s)
+            )
+            {
+                fast = segCell;
+                at = im;
+                xf = segShift_[k];
+            }
+        }
+    }
+    return fast;
+}
+
+
+inline void Foam::flowSampler::sampleNearestCell
+(
+    const interpolationModel& a,
+    const interpolationModel* b,
+    const scalar wb,
+    const point& pt,
+    const bool counting,
+    fiberCore::FlowSample& s,
+    fiberCore::FlowSample& sb
+) const
+{
+    // Outside the domain: nearest cell centre value
+    ++nOutside_;
+    if (counting && inFiberMesh(pt))
+    {
+        uncovered();
+    }
+    const label nearest = search_.findNearestCell(pt, -1);
+    a.cellValue(nearest, s);
+    if (b)
+    {
+        b->cellValue(nearest, sb);
+        blend(s, sb, wb);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::flowSampler::flowSampler
@@ -387,15 +478,7 @@ void Foam::flowSampler::sample
         if (!a.perPoint() && nSeg_)
         {
             // The nearest segment, forward along the chain
-            while
-            (
-                k + 1 < nSeg_
-             && distSqr(x[q], x_[k + 1], p_[k + 1], l_[k + 1])
-              < distSqr(x[q], x_[k], p_[k], l_[k])
-            )
-            {
-                ++k;
-            }
+            advanceToNearestSegment(x[q], k);
             celli = segmentCell(k);
             xf = segShift_[k];
             at = image(pt, xf);
@@ -406,44 +489,7 @@ void Foam::flowSampler::sample
         }
         else
         {
-            // Fast path: in the previous point's cell, else in the cell
-            // of the point's segment (its particle's cell, same mesh
-            // only): bit for bit the sample of the search below when the
-            // point (or its periodic image) is in that cell
-            label fast = -1;
-            if (hint >= 0 && a.sampleInCell(pt, hint, s))
-            {
-                fast = hint;
-            }
-            else if (sameMesh_ && nSeg_)
-            {
-                while
-                (
-                    k + 1 < nSeg_
-                 && distSqr(x[q], x_[k + 1], p_[k + 1], l_[k + 1])
-                  < distSqr(x[q], x_[k], p_[k], l_[k])
-                )
-                {
-                    ++k;
-                }
-                // (an unwrapped point beyond a cyclic patch: its image
-                // next to the segment's cell, the one image in the mesh)
-                if (fiberCells_[k] >= 0)
-                {
-                    const label segCell = segmentCell(k);
-                    const point im(image(pt, segShift_[k]));
-                    if
-                    (
-                        (segCell != hint || segShift_[k] >= 0)
-                     && a.sampleInCell(im, segCell, s)
-                    )
-                    {
-                        fast = segCell;
-                        at = im;
-                        xf = segShift_[k];
-                    }
-                }
-            }
+            const label fast = sampleFastPath(a, x[q], pt, hint, k, s, at, xf);
             if (fast >= 0)
             {
                 if (b)
@@ -461,19 +507,7 @@ void Foam::flowSampler::sample
             celli = locate(pt, hint, at, xf);
             if (celli < 0)
             {
-                // Outside the domain: nearest cell centre value
-                ++nOutside_;
-                if (counting && inFiberMesh(pt))
-                {
-                    uncovered();
-                }
-                const label nearest = search_.findNearestCell(pt, -1);
-                a.cellValue(nearest, s);
-                if (b)
-                {
-                    b->cellValue(nearest, sb);
-                    blend(s, sb, wb);
-                }
+                sampleNearestCell(a, b, wb, pt, counting, s, sb);
                 continue;
             }
             hint = celli;

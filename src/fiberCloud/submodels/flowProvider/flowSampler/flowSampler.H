@@ -178,6 +178,43 @@ class flowSampler
         void stopUncovered(const label nU, const label n, const bool done)
             const;
 
+        //- Advance k to the segment nearest to xq, forward along the chain
+        //  (the samples are in chain order)
+        inline void advanceToNearestSegment
+        (
+            const fiberCore::Vector3& xq,
+            int& k
+        ) const;
+
+        //- The fast path of sample(): sample a at pt (xq) into s in the
+        //  previous point's cell hint, else (same mesh) in the cell of the
+        //  point's segment (advancing k), setting at and xf; that cell, or
+        //  -1 when the point is in neither
+        inline label sampleFastPath
+        (
+            const interpolationModel& a,
+            const fiberCore::Vector3& xq,
+            const point& pt,
+            const label hint,
+            int& k,
+            fiberCore::FlowSample& s,
+            point& at,
+            label& xf
+        ) const;
+
+        //- A point pt outside the flow domain: the values of the nearest
+        //  cell centre (a, blended with b by wb through sb), counted
+        inline void sampleNearestCell
+        (
+            const interpolationModel& a,
+            const interpolationModel* b,
+            const scalar wb,
+            const point& pt,
+            const bool counting,
+            fiberCore::FlowSample& s,
+            fiberCore::FlowSample& sb
+        ) const;
+
 
 public:
 
