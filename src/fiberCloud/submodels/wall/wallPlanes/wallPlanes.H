@@ -65,8 +65,22 @@ class wallPlanes
 :
     public wallModel
 {
-    //- One plane per planar wall patch
-    std::vector<fiberCore::WallPlane> planes_;
+    // Private data
+
+        //- One plane per planar wall patch
+        std::vector<fiberCore::WallPlane> planes_;
+
+
+    // Private Member Functions
+
+        //- Add the planes of wall patch pp (offset tolerance tol); stops
+        //  when a cell centre of mesh lies behind one
+        void addPatchPlanes
+        (
+            const polyMesh& mesh,
+            const polyPatch& pp,
+            const scalar tol
+        );
 
 
 public:
