@@ -319,6 +319,69 @@ void Foam::fiberChainMap::leaveThroughBoundary(fiberSegment& s, const point& c)
 }
 
 
+Foam::fiberSegment& Foam::fiberChainMap::moveSegment
+(
+    const Vector<label>& D,
+    const int f,
+    const int i,
+    const int k,
+    const int h
+)
+{
+    fiberSegment& s = *segs_[k];
+    point c
+    (
+        toFoam(fibers_.x[h])
+      + 0.5*fibers_.l[k]*toFoam(fibers_.p[k])
+    );
+
+    // 2-D (one cell thick, empty patches): the centre stays in the
+    // mesh's plane (planar mode: a chain whose directions were
+    // projected in this gather moves onto its plane once)
+    for (direction cmpt = 0; cmpt < vector::nComponents; ++cmpt)
+    {
+        if (D[cmpt] == -1 && !toPlane_[k])
+        {
+            c[cmpt] = s.position()[cmpt];
+        }
+    }
+    writeSegment(f, i, k);
+
+    // Through the internal faces to the new centre
+    s.track(c - s.position(), 0);
+    if
+    (
+        s.onBoundaryFace()
+     && magSqr(s.position() - c) > sqr(1e-9*s.length())
+    )
+    {
+        leaveThroughBoundary(s, c);
+    }
+    return s;
+}
+
+
+void Foam::fiberChainMap::recordExit(const int f, const int k0, const int N)
+{
+    // The record: the mean of the parked particles (on the outlet
+    // faces), the patch of segment 0's face
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    point place(Zero);
+    for (label i = 0; i < N; ++i)
+    {
+        place += segs_[k0 + i]->position();
+    }
+    exits_.push_back
+    ({
+        label(fibers_.id[f]),
+        pbm.whichPatch(segs_[k0]->face()),
+        place/N,
+        scalar(fibers_.contourLength(f)),
+        label(N)
+    });
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 fiberCore::PlanarMode Foam::fiberChainMap::planarMode(const polyMesh& mesh)
@@ -451,7 +514,6 @@ Foam::label Foam::fiberChainMap::scatter
     label nRemoved = 0;
     exits_.clear();
     parked_.clear();
-    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
     for (int o = 0; o < fibers_.nFibers(); ++o)
     {
         const int f = fiberInOrder(o);
@@ -463,35 +525,7 @@ Foam::label Foam::fiberChainMap::scatter
         for (label i = 0; i < N; ++i)
         {
             const int k = k0 + i;
-            fiberSegment& s = *segs_[k];
-            point c
-            (
-                toFoam(fibers_.x[h0 + i])
-              + 0.5*fibers_.l[k]*toFoam(fibers_.p[k])
-            );
-
-            // 2-D (one cell thick, empty patches): the centre stays in the
-            // mesh's plane (planar mode: a chain whose directions were
-            // projected in this gather moves onto its plane once)
-            for (direction cmpt = 0; cmpt < vector::nComponents; ++cmpt)
-            {
-                if (D[cmpt] == -1 && !toPlane_[k])
-                {
-                    c[cmpt] = s.position()[cmpt];
-                }
-            }
-            writeSegment(f, i, k);
-
-            // Through the internal faces to the new centre
-            s.track(c - s.position(), 0);
-            if
-            (
-                s.onBoundaryFace()
-             && magSqr(s.position() - c) > sqr(1e-9*s.length())
-            )
-            {
-                leaveThroughBoundary(s, c);
-            }
+            const fiberSegment& s = moveSegment(D, f, i, k, h0 + i);
             allOut = allOut && s.status() == fiberCloud::statusOutlet;
             anyParked =
                 anyParked || s.status() == fiberCloud::statusBeyondWall;
@@ -502,21 +536,7 @@ Foam::label Foam::fiberChainMap::scatter
         }
         if (allOut)
         {
-            // The record: the mean of the parked particles (on the outlet
-            // faces), the patch of segment 0's face
-            point place(Zero);
-            for (label i = 0; i < N; ++i)
-            {
-                place += segs_[k0 + i]->position();
-            }
-            exits_.push_back
-            ({
-                label(fibers_.id[f]),
-                pbm.whichPatch(segs_[k0]->face()),
-                place/N,
-                scalar(fibers_.contourLength(f)),
-                label(N)
-            });
+            recordExit(f, k0, N);
             removed.insert(removed.end(), &segs_[k0], &segs_[k0] + N);
             ++nRemoved;
             lengthOut += fibers_.contourLength(f);

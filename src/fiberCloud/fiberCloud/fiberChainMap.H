@@ -183,6 +183,22 @@ class fiberChainMap
         //  relocate it through a cyclic pair, or park it
         void leaveThroughBoundary(fiberSegment& s, const point& c);
 
+        //- Scatter: write segment k (fiber f, index i, start hinge h) into
+        //  its particle and move the particle to the segment's centre
+        //  (the empty directions D of a 2-D mesh kept); the particle
+        fiberSegment& moveSegment
+        (
+            const Vector<label>& D,
+            const int f,
+            const int i,
+            const int k,
+            const int h
+        );
+
+        //- Scatter: the outlet exit of fiber f (its N particles from
+        //  segment k0 parked on the outlet faces) into exits_
+        void recordExit(const int f, const int k0, const int N);
+
 
 public:
 
