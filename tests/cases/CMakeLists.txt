@@ -44,6 +44,12 @@ add_test(NAME lint/shellcheck
         ${CMAKE_SOURCE_DIR}/Allwclean ${CMAKE_SOURCE_DIR}/Allbench ${CMAKE_SOURCE_DIR}/.ci/run
         ${CMAKE_SOURCE_DIR}/bin/fiberFoam-setup ${PROJECT_SCRIPTS})
 set_tests_properties(lint/shellcheck PROPERTIES LABELS lint)
+
+# The OpenFOAM layer: no function longer than 80 lines
+add_test(NAME lint/functionLength
+    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/lint/functionLength.py
+        ${CMAKE_SOURCE_DIR}/src/fiberCloud)
+set_tests_properties(lint/functionLength PROPERTIES LABELS lint)
 fiberfoam_case_test(paraviewRender paraviewRender/run.sh case)
 fiberfoam_case_test(poiseuilleInterpolation poiseuilleInterpolation/run.sh case)
 fiberfoam_case_test(timeSeries timeSeries/run.sh case)
