@@ -26,7 +26,13 @@ Description
     - two phases (an entry "phases (water air)", interFoam's
       incompressibleTwoPhaseMixture with alpha.<phase1> of the loaded
       time): eta = mu = alpha rho1 nu1 + (1 - alpha) rho2 nu2, alpha
-      clipped to [0, 1]; the material rho is not used.
+      clipped to [0, 1]; the material rho is not used. The mixture (and
+      with it alpha1 of the loaded time, alpha1()) is kept with the level:
+      the providers answer the matrix fraction from it. Fibers in the
+      second phase (alpha1 < 0.5, the gas of an interFoam run) move as
+      tracers of the gas velocity, with no gravity and no inertia; the
+      cloud warns at write times (docs/model.md "Fibers in the gas
+      phase").
 
 SourceFiles
     flowLevel.C
@@ -149,6 +155,20 @@ public:
         bool twoPhase() const
         {
             return twoPhase_;
+        }
+
+        //- Name of the first phase's volume fraction (two phases, e.g.
+        //  alpha.water; single phase: empty)
+        const word& alpha1Name() const
+        {
+            return alpha1Name_;
+        }
+
+        //- The first phase's volume fraction at the loaded time, as the
+        //  mixture read it (clipped to [0, 1]); two phases only
+        const volScalarField& alpha1() const
+        {
+            return mixture_->alpha1();
         }
 };
 

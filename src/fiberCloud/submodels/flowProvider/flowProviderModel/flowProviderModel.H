@@ -16,6 +16,12 @@ Description
     fiber's first segment (setSeedCell); a mesh-based model starts its
     point location there.
 
+    A two-phase flow (interFoam) answers twoPhase() and the matrix
+    phase's volume fraction alpha1 in a cell (matrixFraction): the cloud
+    counts the segments in the gas (alpha1 < 0.5) at write times, which
+    move as tracers of the gas (docs/model.md "Fibers in the gas phase").
+    The default is a single phase: no field, alpha1 = 1, nothing counted.
+
 Usage
     \verbatim
     flowProvider
@@ -146,6 +152,31 @@ public:
         virtual label nOutside() const
         {
             return 0;
+        }
+
+        //- The flow has two phases (interFoam's transportProperties with
+        //  an entry "phases"): matrixFraction is the first phase's volume
+        //  fraction; false (the default): a single phase, matrixFraction
+        //  is 1 and need not be asked
+        virtual bool twoPhase() const
+        {
+            return false;
+        }
+
+        //- Name of the matrix phase's volume fraction field (two phases,
+        //  e.g. alpha.water; single phase: empty)
+        virtual word matrixFractionName() const
+        {
+            return word::null;
+        }
+
+        //- Volume fraction alpha1 of the matrix phase (the first of
+        //  "phases (...)") in cell celli of the fiber case's mesh, at the
+        //  flow's current time (see the model); single phase: 1. Meant
+        //  for occasional checks (write times), not for every sample
+        virtual scalar matrixFraction(const label celli) const
+        {
+            return 1;
         }
 };
 

@@ -262,6 +262,18 @@ Foam::flowSampler::flowSampler
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::label Foam::flowSampler::flowCell(const label celli) const
+{
+    if (sameMesh_)
+    {
+        return celli;
+    }
+    const point& pt = fiberMesh_.C()[celli];
+    const label flowi = search_.findCell(pt, -1);
+    return flowi >= 0 ? flowi : search_.findNearestCell(pt, -1);
+}
+
+
 void Foam::flowSampler::checkCoverage(const dictionary& coeffs) const
 {
     if (sameMesh_)

@@ -208,6 +208,12 @@ public:
             return nOutside_;
         }
 
+        //- The flow mesh's cell of cell celli of the fiber case's mesh:
+        //  celli itself on the same mesh, else the cell holding its
+        //  centre (octree search; outside the flow mesh the nearest
+        //  cell). For occasional checks, not per sample
+        label flowCell(const label celli) const;
+
         //- At start-up (another mesh): stop with a FatalIOError (coeffs:
         //  the provider's, keyword case) when the meshes' bounding boxes
         //  do not overlap or more than maxOutsideShare of the segment

@@ -192,4 +192,17 @@ void Foam::flowProviderModels::frozen::sample
 }
 
 
+Foam::scalar Foam::flowProviderModels::frozen::matrixFraction
+(
+    const label celli
+) const
+{
+    if (!level_->twoPhase())
+    {
+        return 1;
+    }
+    return level_->alpha1()[sampler_->flowCell(celli)];
+}
+
+
 // ************************************************************************* //

@@ -11,7 +11,11 @@ Description
     Omega = fvc::curl(U)/2 and the viscosity of its
     constant/transportProperties (see flowLevel: single phase eta = rho nu
     with nu evaluated at the read U; two phases (interFoam) eta = mu of
-    incompressibleTwoPhaseMixture at the read alpha).
+    incompressibleTwoPhaseMixture at the read alpha). Two phases: the
+    matrix fraction (matrixFraction, for the cloud's gas-phase count at
+    write times) is alpha1 of the read time in the flow cell holding the
+    fiber cell's centre; fibers in the gas (alpha1 < 0.5) move as tracers
+    of it (docs/model.md "Fibers in the gas phase").
 
     The samples are taken by the selected interpolation model (cellPoint:
     each point located by a face walk and interpolated; or
@@ -123,6 +127,21 @@ public:
             double t,
             fiberCore::FlowSample* out
         ) const override;
+
+        //- Two phases: the flow case's transportProperties names them
+        bool twoPhase() const override
+        {
+            return level_->twoPhase();
+        }
+
+        word matrixFractionName() const override
+        {
+            return level_->alpha1Name();
+        }
+
+        //- alpha1 of the read time in the flow cell of celli (two phases;
+        //  else 1)
+        scalar matrixFraction(const label celli) const override;
 };
 
 

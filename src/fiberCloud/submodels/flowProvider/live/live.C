@@ -262,4 +262,35 @@ void Foam::flowProviderModels::live::sample
 }
 
 
+bool Foam::flowProviderModels::live::twoPhase() const
+{
+    return mesh_.foundObject<incompressibleTwoPhaseMixture>
+    (
+        "transportProperties"
+    );
+}
+
+
+Foam::word Foam::flowProviderModels::live::matrixFractionName() const
+{
+    return twoPhase()
+      ? mesh_.lookupObject<incompressibleTwoPhaseMixture>
+        (
+            "transportProperties"
+        ).alpha1().name()
+      : word::null;
+}
+
+
+Foam::scalar Foam::flowProviderModels::live::matrixFraction
+(
+    const label celli
+) const
+{
+    const incompressibleTwoPhaseMixture* mixture =
+        mesh_.findObject<incompressibleTwoPhaseMixture>("transportProperties");
+    return mixture ? mixture->alpha1()[celli] : 1;
+}
+
+
 // ************************************************************************* //

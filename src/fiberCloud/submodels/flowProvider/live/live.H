@@ -15,6 +15,10 @@ Description
       eta = mu = alpha rho1 nu1 + (1 - alpha) rho2 nu2 (the material rho
       is not used);
     - a singlePhaseTransportModel (pimpleFoam, pisoFoam): eta = rho nu.
+    Two phases: the matrix fraction (matrixFraction, for the cloud's
+    gas-phase count at write times) is the mixture's alpha1, the solver's
+    alpha.<phase1> of the current time; fibers in the gas (alpha1 < 0.5)
+    move as tracers of it (docs/model.md "Fibers in the gas phase").
 
     Two time levels: the solver step from t_old = t - deltaT to t left
     the fields of t (new level) and U.oldTime() (old level); at fiber
@@ -148,6 +152,17 @@ public:
             double t,
             fiberCore::FlowSample* out
         ) const override;
+
+        //- Two phases: the solver has interFoam's mixture
+        //  (incompressibleTwoPhaseMixture "transportProperties")
+        bool twoPhase() const override;
+
+        //- Name of the mixture's alpha1 (two phases; else empty)
+        word matrixFractionName() const override;
+
+        //- alpha1 of the solver's mixture (the solver's current alpha
+        //  field) in cell celli (two phases; else 1)
+        scalar matrixFraction(const label celli) const override;
 };
 
 

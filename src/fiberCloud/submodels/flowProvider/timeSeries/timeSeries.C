@@ -41,6 +41,23 @@ const Foam::flowLevel& Foam::flowProviderModels::timeSeries::level
 }
 
 
+Foam::label Foam::flowProviderModels::timeSeries::bracket
+(
+    const scalar t
+) const
+{
+    // Written times carry timePrecision digits: a relative tolerance
+    const scalar tol =
+        1e-9*max(mag(times_.last().value() - times_.first().value()), 1);
+    label i = 0;
+    while (i + 2 < times_.size() && t > times_[i + 1].value() + tol)
+    {
+        ++i;
+    }
+    return i;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::flowProviderModels::timeSeries::timeSeries
@@ -52,7 +69,9 @@ Foam::flowProviderModels::timeSeries::timeSeries
 :
     sampledFlowProvider(dict, typeName, mesh, rho),
     caseDir_(flowCaseDir(coeffs_, mesh)),
-    held_{-1, -1}
+    held_{-1, -1},
+    alphaTime_(-GREAT),
+    alphaIndex_(-1)
 {
     const word UName(coeffs_.getOrDefault<word>("U", "U"));
     for (label k = 0; k < 2; ++k)
@@ -154,11 +173,7 @@ void Foam::flowProviderModels::timeSeries::sample
     }
 
     // The bracket [t_i, t_i+1] holding t
-    label i = 0;
-    while (i + 2 < times_.size() && t > times_[i + 1].value() + tol)
-    {
-        ++i;
-    }
+    const label i = bracket(t);
     const flowLevel& lo = level(i, i + 1);
     const flowLevel& hi = level(i + 1, i);
     const scalar w = min
@@ -167,6 +182,28 @@ void Foam::flowProviderModels::timeSeries::sample
         1
     );
     sampler_->sample(lo.interp(), &hi.interp(), w, x, n, out);
+}
+
+
+Foam::scalar Foam::flowProviderModels::timeSeries::matrixFraction
+(
+    const label celli
+) const
+{
+    if (!twoPhase())
+    {
+        return 1;
+    }
+    const scalar t = mesh_.time().value();
+    if (t != alphaTime_)
+    {
+        alphaIndex_ = bracket(t) + 1;
+        alphaTime_ = t;
+    }
+    // Held after the step's samples, or loaded here when the current
+    // time lies past the last samples' bracket (the next step needs it)
+    const flowLevel& hi = level(alphaIndex_, alphaIndex_ - 1);
+    return hi.alpha1()[sampler_->flowCell(celli)];
 }
 
 

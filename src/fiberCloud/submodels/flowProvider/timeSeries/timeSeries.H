@@ -16,7 +16,13 @@ Description
     is linear in the fields. At most two time levels are held: when t
     passes t_i+1 the older level reads the next time. Each level is a
     flowLevel (U, Omega = curl(U)/2, eta: single phase rho nu, or
-    interFoam's mixture mu at that time's alpha).
+    interFoam's mixture mu at that time's alpha). Two phases: the matrix
+    fraction (matrixFraction, for the cloud's gas-phase count at write
+    times) is alpha1 of the later time t_i+1 of the bracket holding the
+    fiber case's current time (not blended: at a write time that is a
+    written time of the flow case, that time's alpha1), in the flow cell
+    holding the fiber cell's centre; fibers in the gas (alpha1 < 0.5)
+    move as tracers of it (docs/model.md "Fibers in the gas phase").
 
     The fiber run's times are the flow case's times: the fiber case's
     start time and (stopAt endTime) endTime must lie within the written
@@ -89,6 +95,11 @@ class timeSeries
         //- Index in times_ of the time each level holds (-1: none)
         mutable label held_[2];
 
+        //- The fiber case's time of the last matrixFraction and the
+        //  index in times_ of the level that answered it
+        mutable scalar alphaTime_;
+        mutable label alphaIndex_;
+
 
 
     // Private Member Functions
@@ -96,6 +107,10 @@ class timeSeries
         //- The level holding times_[i], loading it if needed (never into
         //  the level that holds keep)
         const flowLevel& level(const label i, const label keep) const;
+
+        //- Index i of the bracket [t_i, t_i+1] of written times holding
+        //  time t (clamped to the first and the last bracket)
+        label bracket(const scalar t) const;
 
 
 public:
@@ -121,6 +136,22 @@ public:
             double t,
             fiberCore::FlowSample* out
         ) const override;
+
+        //- Two phases: the flow case's transportProperties names them
+        bool twoPhase() const override
+        {
+            return level_[0]->twoPhase();
+        }
+
+        word matrixFractionName() const override
+        {
+            return level_[0]->alpha1Name();
+        }
+
+        //- alpha1 in the flow cell of celli at the later time t_i+1 of
+        //  the bracket holding the fiber case's current time (two
+        //  phases; else 1)
+        scalar matrixFraction(const label celli) const override;
 };
 
 
