@@ -547,6 +547,60 @@ void Foam::fiberCloud::report(const label nSub, const label removedBefore)
 }
 
 
+void Foam::fiberCloud::reportGasPhase() const
+{
+    if (!flowProvider_->twoPhase())
+    {
+        return;
+    }
+    label nSeg = 0;
+    labelHashSet fibers;
+    for (const fiberSegment& s : *this)
+    {
+        if
+        (
+            s.status() < statusOutlet
+         && flowProvider_->matrixFraction(s.cell()) < 0.5
+        )
+        {
+            ++nSeg;
+            fibers.insert(s.fiberId());
+        }
+    }
+    reduce(nSeg, sumOp<label>());
+    const label nFib = returnReduce(fibers.size(), sumOp<label>());
+    if (nSeg == 0)
+    {
+        return;
+    }
+    const word alpha1(flowProvider_->matrixFractionName());
+    const std::string counts
+    (
+        std::to_string(nSeg) + (nSeg == 1 ? " segment" : " segments")
+      + " of " + std::to_string(nFib) + (nFib == 1 ? " fiber" : " fibers")
+    );
+    if (!gasWarned_)
+    {
+        gasWarned_ = true;
+        WarningInFunction
+            << "Cloud " << name() << ", time " << mesh_.time().timeName()
+            << ": " << counts.c_str() << " in the gas phase (" << alpha1
+            << " < 0.5 in their cells). They move as tracers of the gas"
+            << " velocity, with no gravity and no inertia: their results are"
+            << " not those of fibers in a real free-surface flow"
+            << " (docs/model.md \"Fibers in the gas phase\"). Counted in"
+            << " the log at each write (warned once)" << endl;
+    }
+    else
+    {
+        Info<< "fiberCloud " << name() << ", time "
+            << mesh_.time().timeName() << ": " << counts.c_str()
+            << " in the gas phase (" << alpha1 << " < 0.5), moving as"
+            << " tracers of the gas" << endl;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::fiberCloud::fiberCloud
@@ -576,7 +630,8 @@ Foam::fiberCloud::fiberCloud
     lengthStart_(0),
     lengthOut_(0),
     nFibersNow_(0),
-    nSegmentsNow_(0)
+    nSegmentsNow_(0),
+    gasWarned_(false)
 {
     if (readFields)
     {
@@ -735,6 +790,7 @@ void Foam::fiberCloud::writeFields() const
         (
             *this, map_->shifts(), map_->planar(), lengthStart_, lengthOut_
         );
+        reportGasPhase();
     }
     Cloud<fiberSegment>::writeFields();
     if (eulerianFields_.size())

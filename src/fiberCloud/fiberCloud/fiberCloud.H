@@ -229,6 +229,9 @@ class fiberCloud
         //  see fiberEulerianFields; empty: none)
         wordList eulerianFields_;
 
+        //- Segments in the gas phase were warned about (reportGasPhase)
+        mutable bool gasWarned_;
+
 
     // Private Member Functions
 
@@ -266,6 +269,12 @@ class fiberCloud
 
         //- After a case step: orientation records and the progress line
         void report(const label nSub, const label removedBefore);
+
+        //- At a write time, two phases: count the moving segments whose
+        //  cell has matrix fraction alpha1 < 0.5 (the gas); the first time
+        //  there are any a warning, after that a count in the log
+        //  (docs/model.md "Fibers in the gas phase")
+        void reportGasPhase() const;
 
 
 public:

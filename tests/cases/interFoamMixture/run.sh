@@ -6,10 +6,34 @@
 # incompressibleTwoPhaseMixture's mu = alpha rho1 nu1 + (1 - alpha) rho2 nu2,
 # i.e. rho_k nu_k in each phase, whatever the cloud's material rho (1000
 # here, which would give 1.48e-2 Pa s in the air). Two rods, one in each
-# phase, are moved for 1 s (the run must work with a two-phase eta).
+# phase, and a fiber of 3 segments in the air are moved for 1 s (the run
+# must work with a two-phase eta), written at 0.5 and 1: the 4 segments of
+# the 2 fibers in the air (alpha.water < 0.5) move as tracers of the gas,
+# which the cloud must warn about once (at 0.5) and count after that (at 1).
+# The same for the live provider inside interFoam and for timeSeries on
+# that interFoam run's written times (docs/model.md "Fibers in the gas
+# phase").
 . "$(dirname "$0")/../caseFunctions.sh" "$1"
 
 requireTools blockMesh setFields foamDictionary fiberSeed fiberFoam
+
+# The gas-phase warning in log $1: once, at the first write (time $2),
+# with the counts and the field; the count in the log at the later write
+# (time $3)
+checkGas()
+{
+    local log=$1 first=$2 later=$3 what="4 segments of 2 fibers in the gas phase"
+    local n
+    n=$(grep -cF "in the gas phase (alpha.water < 0.5 in their cells)" "$log")
+    [ "$n" -eq 1 ] || fail "$log: $n gas-phase warnings, not 1"
+    grep -qF "Cloud fiberCloud, time $first: $what (alpha.water < 0.5 in their cells). They move as tracers of the gas velocity, with no gravity and no inertia" "$log" \
+        || { grep -F "gas phase" "$log"; fail "$log: no warning of $what at time $first"; }
+    grep -qF 'docs/model.md "Fibers in the gas phase"' "$log" || fail "$log: the warning names no docs section"
+    grep -B3 -F "time $first: $what" "$log" | grep -qF "FOAM Warning" || fail "$log: the gas-phase message is no FOAM Warning"
+    grep -qF "fiberCloud fiberCloud, time $later: $what (alpha.water < 0.5), moving as tracers of the gas" "$log" \
+        || { grep -F "gas phase" "$log"; fail "$log: no count of $what at time $later"; }
+    echo "$log: $(grep -oF "time $first: $what (alpha.water < 0.5 in their cells)" "$log"); $(grep -oF "time $later: $what" "$log")"
+}
 freshCase "$testDir/../poiseuilleInterpolation"
 cp "$testDir/transportProperties" "$testDir/setFieldsDict" "$testDir/alpha.water" .
 
@@ -31,13 +55,16 @@ dir=fibers
     cd "$dir" || exit 1
     cp -r ../twoPhase/constant/polyMesh constant/
     "$PYTHON" ../setup.py rods > constant/fibers.csv || fail "setup.py rods"
+    # A fiber of 3 segments in the air (y = 0.7), rods at y = +-0.5
+    printf '2,%s,0.7,0\n' 1.2 1.3 1.4 1.5 >> constant/fibers.csv
     foamDictionary -entry flowProvider/frozenCoeffs/case -set '"../twoPhase"' \
         constant/fiberCloudProperties >/dev/null || fail "case"
     foamDictionary -entry endTime -set 1 system/controlDict >/dev/null || fail "endTime"
-    foamDictionary -entry writeInterval -set 1 system/controlDict >/dev/null || fail "writeInterval"
+    foamDictionary -entry writeInterval -set 0.5 system/controlDict >/dev/null || fail "writeInterval"
     runStep fiberSeed
     runStep fiberFoam
 ) || fail "$dir"
+checkGas fibers/log.fiberFoam 0.5 1
 
 line=$(grep "two-phase mixture mu" fibers/log.fiberFoam) \
     || fail "frozen did not report a two-phase mixture viscosity"
@@ -64,7 +91,7 @@ cp -r twoPhase live-case
     cp "$testDir/live/g" "$testDir/live/turbulenceProperties" constant/
     cp "$testDir/live/fvSchemes" "$testDir/live/fvSolution" system/
     for e in "application interFoam" "endTime 0.01" "deltaT 0.001" \
-             "writeControl runTime" "writeInterval 0.01" "maxCo 1" "maxAlphaCo 1"
+             "writeControl runTime" "writeInterval 0.005" "maxCo 1" "maxAlphaCo 1"
     do
         foamDictionary -entry "${e%% *}" -set "${e#* }" system/controlDict >/dev/null \
             || fail "controlDict ${e%% *}"
@@ -80,4 +107,24 @@ cp -r twoPhase live-case
         || { grep "flowProvider live" log.interFoam; fail "interFoam: live did not report the mixture eta 1.48e-05 .. 0.001"; }
     [ -f 0.01/lagrangian/fiberCloud/positions ] || fail "interFoam: no fibers written at 0.01"
 ) || fail "live-case"
+checkGas live-case/log.interFoam 0.005 0.01
+
+# timeSeries on the interFoam run's written times 0, 0.005, 0.01 (alpha of
+# the later time of each bracket)
+cp -r fibers series
+(
+    cd series || exit 1
+    rm -rf 0.5 1 postProcessing log.*
+    p=constant/fiberCloudProperties
+    foamDictionary -entry flowProvider -set "{ model timeSeries; timeSeriesCoeffs { case \"../live-case\"; } }" \
+        $p >/dev/null || fail "flowProvider timeSeries"
+    for e in "endTime 0.01" "deltaT 0.001" "writeInterval 0.005"
+    do
+        foamDictionary -entry "${e%% *}" -set "${e#* }" system/controlDict >/dev/null \
+            || fail "controlDict ${e%% *}"
+    done
+    runStep fiberFoam
+    grep -q "3 times 0 .. 0.01" log.fiberFoam || fail "timeSeries: not the interFoam run's 3 times"
+) || fail "series"
+checkGas series/log.fiberFoam 0.005 0.01
 echo "interFoamMixture: passed"

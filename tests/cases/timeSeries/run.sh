@@ -41,6 +41,9 @@ do
         runStep fiberSeed
         runStep fiberFoam
         grep -q "4 times 0 .. 4" log.fiberFoam || fail "$dir: timeSeries did not list the 4 times"
+        # Single phase: no gas-phase count (the rod at y = 0.5 sits where
+        # interFoamMixture's air is)
+        if grep -q "gas phase" log.fiberFoam; then fail "$dir: a single-phase run reported fibers in a gas phase"; fi
     ) || fail "$dir"
 done
 

@@ -21,6 +21,13 @@ Description
     that time, so the cloud is kept out of the solver's write and written
     here, after its step: the files at time t hold the fibers at t.
 
+    Inside interFoam the fibers belong in the first phase of
+    "phases (...)" (the melt, alpha1 = alpha.<phase1>). Fibers in the
+    second phase (alpha1 < 0.5, the gas) move as tracers of the gas
+    velocity, with no gravity and no inertia: at each write the cloud
+    counts their segments, warns the first time there are any and logs
+    the count after that (docs/model.md "Fibers in the gas phase").
+
     The fiber step is the solver's step, or sub-cycled: nSubCycles equal
     fiber steps per solver step (at least; more where deltaT/nSubCycles
     exceeds maxFiberDeltaT), each sampling the live flow at its own start
