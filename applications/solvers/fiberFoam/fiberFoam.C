@@ -26,6 +26,15 @@ Description
     A start time without fibers (no lagrangian/fiberCloud, or an empty
     one) stops with a message naming fiberSeed.
 
+    Stopping a run: SIGTERM or Ctrl-C (SIGINT) ends the step in progress,
+    writes its time and ends with exit 0; so does "stopAt writeNow;" put
+    into a runTimeModifiable controlDict during the run (OpenFOAM's Time:
+    the next step is the last and is written; the change is seen when the
+    file's time stamp is more than fileModificationSkew, 10 s, past the
+    one the run started with). Either time is complete (the cloud,
+    fiberCloudState and the completion marker) and a restart from it
+    continues the run bit for bit (tests/cases/killRestart).
+
 Usage
     fiberFoam [-case dir]
 
@@ -133,7 +142,8 @@ int main(int argc, char *argv[])
     Info<< "\nStarting time loop\n" << endl;
 
     // SIGTERM or Ctrl-C: the current step ends and its time is written
-    // (stopAt writeNow in a runTimeModifiable controlDict: Time's own)
+    // (stopAt writeNow in a runTimeModifiable controlDict: Time's own, it
+    // makes the next step the last and a write time; logged below)
     catchStopSignals();
     while (runTime.loop())
     {
@@ -147,6 +157,14 @@ int main(int argc, char *argv[])
                 << " and stopping" << nl << endl;
             runTime.writeAndEnd();
             break;
+        }
+        if (runTime.stopAt() == Time::saWriteNow)
+        {
+            // Time's own: the last step, written (endTime is this time)
+            Info<< "fiberFoam: stopAt writeNow ("
+                << runTime.controlDict().name() << "): writing time "
+                << runTime.timeName()
+                << " and stopping" << nl << endl;
         }
         runTime.write();
     }

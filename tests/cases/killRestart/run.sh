@@ -5,7 +5,11 @@
 #            restarted from the latest time with the completion marker
 #            (fiberCloudComplete), the later times deleted;
 #   sigterm: SIGTERM after a few writes: fiberFoam writes the current time
-#            and ends with exit 0; restarted from latestTime.
+#            and ends with exit 0; restarted from latestTime;
+#   writeNow: runTimeModifiable true, controlDict changed to stopAt writeNow
+#            after a few writes: fiberFoam writes the current time (cloud,
+#            fiberCloudState, marker) and ends with exit 0; restarted from
+#            latestTime with stopAt endTime.
 # Every Lagrangian file and the fiberCloudState at time 1 must be byte-
 # identical to the uninterrupted run's. Then the restart check: a time
 # whose marker is missing (a write killed midway), or a continuation time
@@ -51,11 +55,24 @@ compareAt1()
     echo "$n $d"
 }
 
-for sig in KILL TERM
+for sig in KILL TERM writeNow
 do
     c=sig$sig
+    [ "$sig" = writeNow ] && c=writeNow
     cp -r "$runDir/fresh" "$runDir/$c"
     cd "$runDir/$c" || fail "no $c"
+    if [ "$sig" = writeNow ]
+    then
+        # The edit is made now and moved in mid-run (a rename: fiberFoam
+        # never reads half a file). Time takes a controlDict as changed
+        # when its time stamp is more than fileModificationSkew (10 s)
+        # past the one it started with: the controlDict was written a
+        # minute before the run
+        foamDictionary -entry runTimeModifiable -set true system/controlDict >/dev/null || fail "foamDictionary"
+        cp system/controlDict controlDict.writeNow
+        foamDictionary -entry stopAt -set writeNow controlDict.writeNow >/dev/null || fail "foamDictionary"
+        touch -d "1 minute ago" system/controlDict || fail "touch"
+    fi
     fiberFoam > log.fiberFoam.1 2>&1 &
     pid=$!
     # after a few writes (time 0.3 complete), a random-ish delay
@@ -68,16 +85,30 @@ do
     # (short against the rest of the run, 0.7 of it, about 1 s: the kill
     # must come before the end on a quiet machine too)
     sleep "0.0$((RANDOM % 10))"
-    kill -"$sig" "$pid" 2>/dev/null || fail "$c: fiberFoam ended before the kill (too fast a case)"
+    if [ "$sig" = writeNow ]
+    then
+        kill -0 "$pid" 2>/dev/null || fail "$c: fiberFoam ended before the edit (too fast a case)"
+        mv controlDict.writeNow system/controlDict || fail "$c: mv"
+    else
+        kill -"$sig" "$pid" 2>/dev/null || fail "$c: fiberFoam ended before the kill (too fast a case)"
+    fi
     wait "$pid"
     rc=$?
-    if [ "$sig" = TERM ]
+    if [ "$sig" != KILL ]
     then
-        [ "$rc" -eq 0 ] || fail "$c: fiberFoam exited $rc on SIGTERM (log.fiberFoam.1)"
-        grep -q "signal 15 (SIGTERM): writing time" log.fiberFoam.1 || fail "$c: no stop message"
+        [ "$rc" -eq 0 ] || fail "$c: fiberFoam exited $rc on $sig (log.fiberFoam.1)"
+        if [ "$sig" = TERM ]
+        then
+            grep -q "signal 15 (SIGTERM): writing time" log.fiberFoam.1 || fail "$c: no stop message"
+        else
+            grep -q "fiberFoam: stopAt writeNow (.*controlDict.*): writing time" log.fiberFoam.1 || fail "$c: no stop message"
+            [ -d 1 ] && fail "$c: the run reached time 1: the edit came after the end or was not seen"
+            foamDictionary -entry stopAt -set endTime system/controlDict >/dev/null || fail "foamDictionary"
+        fi
         t=$(latestComplete .)
         [ "$t" = "$(foamListTimes -latestTime 2>/dev/null | tail -1)" ] \
             || fail "$c: the latest time $(foamListTimes -latestTime | tail -1) is not complete"
+        [ -f "$t/uniform/lagrangian/fiberCloud/fiberCloudState" ] || fail "$c: no fiberCloudState at $t"
         foamDictionary -entry startFrom -set latestTime system/controlDict >/dev/null || fail "foamDictionary"
     else
         t=$(latestComplete .)
@@ -89,7 +120,7 @@ do
         foamDictionary -entry startFrom -set startTime system/controlDict >/dev/null || fail "foamDictionary"
         foamDictionary -entry startTime -set "$t" system/controlDict >/dev/null || fail "foamDictionary"
     fi
-    echo "$c: killed at $(grep -o 'time [0-9.e-]*, fibers' log.fiberFoam.1 | tail -1), restart from $t"
+    echo "$c: stopped at $(grep -o 'time [0-9.e-]*, fibers' log.fiberFoam.1 | tail -1), restart from $t"
     runStep fiberFoam
     grep -q "restart state from" log.fiberFoam || fail "$c: the restart did not read fiberCloudState"
     read -r n d < <(compareAt1 "$c")
