@@ -215,6 +215,23 @@ void Foam::fiberStepGuard::overlapLimit
     );
     overlapBound_ =
         contact.parameters().ev.overlapUnderLoad(forceBound_, aMax);
+
+    // The displacement per step (docs/model.md "Displacement per step"):
+    // no pair first seen deeper than the bound, at the approach speed
+    // gdot L/sqrt(3) of the fastest fiber
+    const scalar hc = contact.parameters().ev.hCut;
+    const scalar dtMove =
+        (hc*aMax + overlapBound_)/(gdot*Lmax/std::sqrt(3.0));
+    if (dtMove < dtContact_)
+    {
+        dtContact_ = dtMove;
+        contactWhy_ = "contact displacement per step: approach speed gdot"
+            " L/sqrt(3) = " + Foam::name(gdot*Lmax/std::sqrt(3.0))
+          + " m/s (shear rate " + Foam::name(gdot) + " 1/s, longest fiber "
+          + Foam::name(Lmax) + " m) against the cut-off gap hc a = "
+          + Foam::name(hc*aMax) + " m plus the overlap bound "
+          + Foam::name(overlapBound_) + " m";
+    }
 }
 
 
@@ -380,6 +397,19 @@ void Foam::fiberStepGuard::checkFiber
             const fiberCore::Vector3 vq =
                 all.v[k] + all.w[k].cross(lay.s[q]*p);
             const scalar slip = (vq - s[q].u).norm();
+            if (!std::isfinite(slip))
+            {
+                violation
+                (
+                    "fiber " + Foam::name(label(all.id[f])) + ", segment "
+                  + Foam::name(i) + ", step from time " + Foam::name(t0)
+                  + ": a non-finite velocity or flow sample (v "
+                  + Foam::name(all.v[k].norm()) + " m/s, w "
+                  + Foam::name(all.w[k].norm()) + " rad/s, u "
+                  + Foam::name(s[q].u.norm()) + " m/s)"
+                );
+                return;
+            }
             if (slip > bound)
             {
                 violation

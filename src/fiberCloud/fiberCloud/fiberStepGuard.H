@@ -19,8 +19,14 @@ Description
         (fiberCore::bendingMaxRate) for each fiber's N, shortest segment,
         d, E and the smallest eta sampled on it;
       - contact stiffness (the documented rule of docs/core-contact.md):
-        shearRateRef l_max dt < r a/B_ev.
+        shearRateRef l_max dt < r a/B_ev;
+      - contact displacement per step (docs/model.md "Displacement per
+        step"): (gdot L_max/sqrt(3)) dt < h_c a + delta_b, gdot the larger
+        of the sampled shear rate and shearRateRef, delta_b the overlap
+        bound below; the smaller of the two contact limits is applied.
     Every step, per fiber (from the flow samples of its solve):
+      - finite velocities and flow samples at every sample point (a NaN
+        fails every comparison, so it is tested first);
       - |v_q - u_q| <= velocityFactor (U_ref + gdot_ref L) at every sample
         point q (v_q = v + w x (s_q p)), U_ref and gdot_ref the largest
         |u| and shear rate sampled so far (a difference, not a ratio to

@@ -5,8 +5,9 @@
 # excludedVolume contacts, Coulomb friction, wallPatches walls, implicit
 # bending, AB2 and criticalAngle breakage (fibers.sh).
 #  1. The user's deltaT 1e-5 s (which blew up: 3e5 m/s fragments) breaks
-#     the contact stiffness limit: fiberFoam stops at the start with the
-#     limit and a deltaT that works, and writes nothing.
+#     the contact limits (stiffness 5.0e-6 s, displacement per step 3.7e-6
+#     s): fiberFoam stops at the start with the limit and a deltaT that
+#     works, and writes nothing.
 #  2. At that deltaT (2.5e-6 s) the scene runs 2000 steps to the end, and
 #     check.py checks its invariants at every write: directions in the
 #     plane, closed chains, conserved length, fiber count = seeded + cuts,
@@ -27,8 +28,8 @@ if fiberFoam >log.fiberFoam 2>&1
 then
     fail "fiberFoam ran at deltaT 1e-5 s, beyond the contact stiffness limit (log: $PWD/log.fiberFoam)"
 fi
-grep -q "exceeds the explicit limit .* of the contact stiffness" log.fiberFoam \
-    || fail "no contact stiffness limit named (log: $PWD/log.fiberFoam)"
+grep -qE "exceeds the explicit limit .* of the contact (stiffness|displacement per step)" log.fiberFoam \
+    || fail "no contact limit named (log: $PWD/log.fiberFoam)"
 grep -q "Use deltaT <=" log.fiberFoam || fail "no deltaT that works suggested"
 [ -z "$(foamListTimes -noZero 2>/dev/null)" ] || fail "the stopped run wrote a time"
 
