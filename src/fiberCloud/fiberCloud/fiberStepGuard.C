@@ -357,6 +357,29 @@ void Foam::fiberStepGuard::checkTimeStep(const scalar dt)
 }
 
 
+void Foam::fiberStepGuard::growReferences
+(
+    const std::vector<fiberCore::FlowSample>& s,
+    const fiberCore::SampleLayout& lay,
+    const int N
+)
+{
+    // The references grow with what the fibers sample (an unsteady flow:
+    // the first sample of each segment)
+    for (int i = 0; i < N; ++i)
+    {
+        const fiberCore::FlowSample& si = s[lay.begin[i]];
+        Uref_ = max(Uref_, si.u.norm());
+        gdotRef_ = max(gdotRef_, 2*si.Omega.norm());
+        if (si.hasGradU)
+        {
+            const fiberCore::Matrix3 D = 0.5*(si.gradU + si.gradU.transpose());
+            gdotRef_ = max(gdotRef_, std::sqrt(2*D.squaredNorm()));
+        }
+    }
+}
+
+
 void Foam::fiberStepGuard::checkFiber
 (
     const fiberCore::FiberSet& all,
@@ -373,19 +396,7 @@ void Foam::fiberStepGuard::checkFiber
     const int h0 = all.hingeBegin(f);
     const scalar L = all.contourLength(f);
 
-    // The references grow with what the fibers sample (an unsteady flow:
-    // the first sample of each segment)
-    for (int i = 0; i < N; ++i)
-    {
-        const fiberCore::FlowSample& si = s[lay.begin[i]];
-        Uref_ = max(Uref_, si.u.norm());
-        gdotRef_ = max(gdotRef_, 2*si.Omega.norm());
-        if (si.hasGradU)
-        {
-            const fiberCore::Matrix3 D = 0.5*(si.gradU + si.gradU.transpose());
-            gdotRef_ = max(gdotRef_, std::sqrt(2*D.squaredNorm()));
-        }
-    }
+    growReferences(s, lay, N);
 
     const scalar bound = velocityFactor_*(Uref_ + gdotRef_*L);
     for (int i = 0; i < N; ++i)

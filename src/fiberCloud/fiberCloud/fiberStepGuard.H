@@ -152,6 +152,15 @@ class fiberStepGuard
             scalar& etaMin
         );
 
+        //- U_ref and gdot_ref grow with the first sample of each of a
+        //  fiber's N segments
+        void growReferences
+        (
+            const std::vector<fiberCore::FlowSample>& s,
+            const fiberCore::SampleLayout& lay,
+            const int N
+        );
+
         //- The explicit bending limit of fiber f with viscosity eta
         scalar bendingLimit
         (
