@@ -36,16 +36,41 @@ void BeadChain::layout
     out.weight.clear();
     out.begin.resize(N + 1);
 
+    // A bead on a hinge (to round-off) is shared: half of it is the end of
+    // the earlier segment, half the start of the later one, so that the
+    // layout of the reversed chain is the mirror image (a straight fiber
+    // in compression then stays straight: issue 10)
+    const double tie = 1e-9*ds;
     int k = 0;
     double S0 = 0;
+    bool shared = false;
     for (int i = 0; i < N; ++i)
     {
         out.begin[i] = int(out.s.size());
+        if (shared)
+        {
+            out.s.push_back(0.0);
+            out.weight.push_back(0.5);
+            shared = false;
+        }
         // The last segment takes every remaining bead (round-off at S = L)
         const double S1 = (i == N - 1) ? 2*L : S0 + l[i];
-        while (k < Nb && (k + 0.5)*ds < S1)
+        while (k < Nb)
         {
-            out.s.push_back((k + 0.5)*ds - S0);
+            const double Sk = (k + 0.5)*ds;
+            if (i < N - 1 && std::abs(Sk - S1) <= tie)
+            {
+                out.s.push_back(l[i]);
+                out.weight.push_back(0.5);
+                shared = true;
+                ++k;
+                break;
+            }
+            if (!(Sk < S1))
+            {
+                break;
+            }
+            out.s.push_back(Sk - S0);
             out.weight.push_back(1.0);
             ++k;
         }
@@ -67,7 +92,7 @@ void BeadChain::resistance
     double,
     double d,
     const double* s,
-    const double*,
+    const double* weight,
     int n,
     const FlowSample* flow,
     SegmentResistance& R
@@ -82,8 +107,11 @@ void BeadChain::resistance
     R.fT.setZero();
     for (int j = 0; j < n; ++j)
     {
-        const double xi = 6*M_PI*flow[j].eta*a;
-        const double beta = 8*M_PI*flow[j].eta*a*a*a;
+        // (weight 1 but for a bead shared by two segments at their hinge;
+        // no weights given: every bead whole)
+        const double wj = weight ? weight[j] : 1.0;
+        const double xi = wj*6*M_PI*flow[j].eta*a;
+        const double beta = wj*8*M_PI*flow[j].eta*a*a*a;
         const Vector3 r = s[j]*p;
         sumXi += xi;
         sumXiS += xi*s[j];

@@ -14,7 +14,13 @@ Description
     Non-integer l/d (an open choice): the beads are laid out per FIBER, not
     per segment: N_b = max(1, round(L/d)) beads at arc lengths
     S_k = (k - 1/2) L/N_b along the contour, each belonging to the segment
-    that contains it (a bead exactly on a hinge goes to the later segment).
+    that contains it. A bead on a hinge (within 1e-9 of the spacing) is
+    shared: weight 1/2 at the end of the earlier segment and 1/2 at the
+    start of the later one, so that the layout is mirror-symmetric (the
+    reversed chain has the mirrored layout; before, such a bead went to the
+    later segment, and a straight fiber of 16 segments at l/d 2.5 tilted
+    its chord in compression). The drag and torque of a bead scale with
+    its weight.
     For integer l_i/d this is the dissertation's s_j = (j - 1/2) d per
     segment; for any segmentation of a straight fiber the beads are evenly
     spaced, so a rigid straight chain follows Jeffery exactly with

@@ -13,6 +13,7 @@ Description
 #include "hydrodynamics/BeadChain.H"
 #include "hydrodynamics/SlenderBody.H"
 #include "flow/AnalyticFlows.H"
+#include "integrate/FiberStepper.H"
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 #include <random>
@@ -57,26 +58,38 @@ TEST(BeadChain, LayoutRule)
     EXPECT_DOUBLE_EQ(lay.s[0], 0.5);
     EXPECT_DOUBLE_EQ(lay.s[2], 2.5);
     EXPECT_DOUBLE_EQ(lay.s[3], 0.5);
-    // rp 10 in 8 segments of 1.25 d: 10 evenly spaced beads per fiber
+    // rp 10 in 8 segments of 1.25 d: 10 evenly spaced beads per fiber; the
+    // beads at 2.5 and 7.5 lie on hinges: half to each segment
     std::vector<double> l8(8, 1.25);
     b.layout(l8.data(), 8, 1.0, lay);
-    ASSERT_EQ(lay.nSamples(), 10);
+    ASSERT_EQ(lay.nSamples(), 12);
     double S0 = 0;
-    std::vector<double> S;
+    std::vector<std::pair<double, double>> S;
     for (int i = 0; i < 8; ++i)
     {
         EXPECT_GT(lay.begin[i + 1], lay.begin[i]);   // every segment has one
         for (int q = lay.begin[i]; q < lay.begin[i + 1]; ++q)
         {
             EXPECT_GE(lay.s[q], 0);
-            EXPECT_LT(lay.s[q], 1.25);
-            S.push_back(S0 + lay.s[q]);
+            EXPECT_LE(lay.s[q], 1.25);
+            EXPECT_EQ(lay.weight[q], (lay.s[q] == 0 || lay.s[q] == 1.25) ? 0.5 : 1.0);
+            S.emplace_back(S0 + lay.s[q], lay.weight[q]);
         }
         S0 += 1.25;
     }
+    // Merged: bead k at k + 1/2 with weight 1
+    std::vector<double> w(10, 0.0);
+    for (const auto& Sw : S)
+    {
+        const int k = int(std::lround(Sw.first - 0.5));
+        ASSERT_GE(k, 0);
+        ASSERT_LT(k, 10);
+        EXPECT_NEAR(Sw.first, k + 0.5, 1e-14);
+        w[k] += Sw.second;
+    }
     for (int k = 0; k < 10; ++k)
     {
-        EXPECT_NEAR(S[k], k + 0.5, 1e-14);
+        EXPECT_EQ(w[k], 1.0) << "bead " << k;
     }
     EXPECT_EQ(BeadChain::nBeads(10.4, 1.0), 10);
     EXPECT_EQ(BeadChain::nBeads(0.3, 1.0), 1);
@@ -84,6 +97,82 @@ TEST(BeadChain, LayoutRule)
     const double l3[] = {2.0, 0.2, 2.0};
     b.layout(l3, 3, 1.0, lay);
     EXPECT_EQ(lay.begin[2] - lay.begin[1], 1);
+}
+
+
+TEST(BeadChain, LayoutIsMirrorSymmetric)
+{
+    // The reversed chain gets the mirrored layout: segment N-1-i holds
+    // l_i - s at the same weights, in reverse order (beads on hinges
+    // shared); before, a bead on a hinge went to the later segment
+    BeadChain b;
+    const std::vector<std::vector<double>> chains =
+    {
+        std::vector<double>(16, 2.5), std::vector<double>(8, 1.25),
+        {3.0, 2.0}, {1.5, 1.5, 1.5}, {2.0, 0.2, 2.0}, {0.7, 2.3, 1.1, 3.4}
+    };
+    for (const std::vector<double>& l : chains)
+    {
+        const int N = int(l.size());
+        const std::vector<double> r(l.rbegin(), l.rend());
+        SampleLayout fwd, rev;
+        b.layout(l.data(), N, 1.0, fwd);
+        b.layout(r.data(), N, 1.0, rev);
+        ASSERT_EQ(fwd.nSamples(), rev.nSamples());
+        for (int i = 0; i < N; ++i)
+        {
+            const int j = N - 1 - i;
+            const int n = fwd.begin[i + 1] - fwd.begin[i];
+            ASSERT_EQ(n, rev.begin[j + 1] - rev.begin[j]) << "segment " << i;
+            for (int q = 0; q < n; ++q)
+            {
+                const int a = fwd.begin[i] + q;
+                const int c = rev.begin[j + 1] - 1 - q;
+                EXPECT_NEAR(rev.s[c], l[i] - fwd.s[a], 1e-12*l[i]);
+                EXPECT_EQ(rev.weight[c], fwd.weight[a]);
+            }
+        }
+    }
+}
+
+
+TEST(BeadChain, BowedFiberInCompressionKeepsItsMirrorSymmetry)
+{
+    // 16 segments at l/d 2.5 (beads on every other hinge) along the
+    // compression axis y of planar extension, bowed symmetrically in x
+    // about its middle, centred at the origin: the problem is symmetric
+    // under y -> -y, so the chord x_N - x_0 stays along y (its x part is
+    // round-off: a few eps L per step); before the shared beads, the
+    // layout was not symmetric and the chord tilted
+    BeadChain hydro;
+    StepperSettings set;
+    const int N = 16;
+    const double l = 2.5e-4, d = 1e-4;
+    std::vector<Vector3> dirs;
+    for (int i = 0; i < N; ++i)
+    {
+        const double phi = 1e-3*(i - 0.5*(N - 1));
+        dirs.emplace_back(std::sin(phi), std::cos(phi), 0);
+    }
+    Vector3 chord = Vector3::Zero();
+    for (const Vector3& p : dirs)
+    {
+        chord += l*p;
+    }
+    FiberSet fs;
+    fs.addFiber(-0.5*chord, dirs, std::vector<double>(N, l),
+        FiberMaterial{d, 1e9, 0});
+    PlanarExtensionFlow flow(10.0, 1.0);
+    FiberStepper st(hydro, set, N);
+    const double L = N*l;
+    double worst = 0;
+    for (int n = 0; n < 200; ++n)
+    {
+        ASSERT_TRUE(st.step(fs, flow, n*1e-4, 1e-4).ok());
+        const Vector3 c = fs.x[N] - fs.x[0];
+        worst = std::max(worst, std::abs(c.x())/L);
+    }
+    EXPECT_LT(worst, 1e-12) << "the chord tilted by " << worst << " L";
 }
 
 
