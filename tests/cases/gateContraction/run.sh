@@ -1,0 +1,20 @@
+#!/bin/bash
+# Issue 10's gate tutorial (tutorials/gateContraction) at a small size: one
+# pair (ramie in Moplen 3307), 8 fibers, 8 ms, the tutorial's own Allrun
+# (flow, seeding, fibers, polylines, plots). check.py checks that
+# simpleFoam with BirdCarreau converged on the gate mesh, that fibers pass
+# the gate (afterGate crossing rows), that no segment is lost or parked
+# beyond a wall and the length is conserved with the outlet's, that the
+# fibers stay in the plane (p_z = 0) and that every cut broke a hinge past
+# theta_crit = 2 sigmaU l_h/(E d), recomputed from the case's own values.
+. "$(dirname "$0")/../caseFunctions.sh" "$1"
+
+requireTools blockMesh simpleFoam postProcess foamDictionary fiberSeed \
+    fiberFoam fiberPostProcess
+freshCase "$_projectDir/tutorials/gateContraction"
+./Allclean >/dev/null 2>&1
+./Allrun -pairs ramie-moplen3307 -count 8 -endTime 0.008 >log.Allrun 2>&1 \
+    || { tail -30 log.Allrun 1>&2; fail "the tutorial's Allrun failed (log: $runDir/log.Allrun)"; }
+"$PYTHON" "$testDir/check.py" "$runDir" fibers-ramie-moplen3307 \
+    || fail "check.py (case: $runDir)"
+echo "gateContraction: passed"
