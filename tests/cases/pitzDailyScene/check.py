@@ -56,9 +56,9 @@ for path in glob.glob(f"{case}/postProcessing/fiberCloud/*/breakage.csv"):
         cuts += [(float(r["time"]), float(r["theta"]), float(r["thetaCrit"]))
                  for r in csv.DictReader(f)]
 left = []  # (time, length) of the fibers removed at outlets
-for path in glob.glob(f"{case}/postProcessing/fiberCloud/*/crossings_*.csv"):
+for path in glob.glob(f"{case}/postProcessing/fiberCloud/*/crossings_outlet.csv"):
     with open(path) as f:
-        left += [(float(r["time"]), float(r["length"])) for r in csv.DictReader(f)]
+        left += [(float(r["time"]), float(r["contourLength"])) for r in csv.DictReader(f)]
 for t, th, thc in cuts:
     if not th > thc:
         failures.append(f"cut at time {t}: theta {th} not beyond theta_crit {thc}")
