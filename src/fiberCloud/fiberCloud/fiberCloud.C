@@ -5,6 +5,7 @@
 
 #include "fiberCloud.H"
 #include "fiberChainMap.H"
+#include "fiberCentreSamples.H"
 #include "fiberContactManager.H"
 #include "fiberProgressLog.H"
 #include "fiberOrientationRecords.H"
@@ -343,35 +344,27 @@ void Foam::fiberCloud::start()
 void Foam::fiberCloud::contactViscosity()
 {
     // The flow's dynamic viscosity at every segment centre
-    const fiberCore::FiberSet& all = map_->fibers();
-    std::vector<fiberCore::Vector3> x;
-    std::vector<fiberCore::FlowSample> s;
     scalarMinMax range;
     scalar sum = 0;
     label n = 0;
-    for (int f = 0; f < all.nFibers(); ++f)
-    {
-        const int N = all.nSegments(f);
-        const int k0 = all.segBegin(f);
-        const int h0 = all.hingeBegin(f);
-        x.resize(N);
-        s.resize(N);
-        for (int i = 0; i < N; ++i)
-        {
-            x[i] = all.x[h0 + i] + 0.5*all.l[k0 + i]*all.p[k0 + i];
-        }
-        flowProvider_->setFiber
+    forEachFiberCentreSamples
+    (
+        *map_, *flowProvider_, state_.time(),
+        [&]
         (
-            map_->cells(f), &all.x[h0], &all.p[k0], &all.l[k0]
-        );
-        flowProvider_->sample(x.data(), N, state_.time(), s.data());
-        for (int i = 0; i < N; ++i)
+            const int,
+            const std::vector<fiberCore::Vector3>&,
+            const std::vector<fiberCore::FlowSample>& s
+        )
         {
-            range.add(s[i].eta);
-            sum += s[i].eta;
+            for (const fiberCore::FlowSample& si : s)
+            {
+                range.add(si.eta);
+                sum += si.eta;
+            }
+            n += label(s.size());
         }
-        n += N;
-    }
+    );
     reduce(range, minMaxOp<scalar>());
     reduce(sum, sumOp<scalar>());
     reduce(n, sumOp<label>());

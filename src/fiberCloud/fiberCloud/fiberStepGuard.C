@@ -7,6 +7,7 @@
 #include "fiberCloud.H"
 #include "fiberChainMap.H"
 #include "fiberChainOrder.H"
+#include "fiberCentreSamples.H"
 #include "coreVectors.H"
 #include "flowProviderModel.H"
 #include "bendingModel.H"
@@ -256,37 +257,35 @@ void Foam::fiberStepGuard::start
     // The flow on every fiber's segment centres; the bending limit, by its
     // leading order eta l^4/(E d^4), for the fibers near the smallest
     // (within a factor 4: the corrections in d/l and ln rp are smaller)
-    std::vector<fiberCore::Vector3> x;
-    std::vector<fiberCore::FlowSample> s;
     std::vector<scalar> etaMin(all.nFibers(), GREAT);
     std::vector<scalar> key(all.nFibers(), GREAT);
     scalar keyMin = GREAT;
-    for (int f = 0; f < all.nFibers(); ++f)
-    {
-        const int N = all.nSegments(f);
-        const int k0 = all.segBegin(f);
-        const int h0 = all.hingeBegin(f);
-        x.resize(N);
-        s.resize(N);
-        for (int i = 0; i < N; ++i)
+    forEachFiberCentreSamples
+    (
+        map, flow, t,
+        [&]
+        (
+            const int f,
+            const std::vector<fiberCore::Vector3>& x,
+            const std::vector<fiberCore::FlowSample>& s
+        )
         {
-            x[i] = all.x[h0 + i] + 0.5*all.l[k0 + i]*all.p[k0 + i];
-        }
-        flow.setFiber(map.cells(f), &all.x[h0], &all.p[k0], &all.l[k0]);
-        flow.sample(x.data(), N, t, s.data());
-        scan(s, x, Uref_, gdotRef_, etaMin[f]);
-        if (explicitBending && N >= 2)
-        {
-            scalar lMin = GREAT;
-            for (int k = k0; k < k0 + N; ++k)
+            const int N = all.nSegments(f);
+            const int k0 = all.segBegin(f);
+            scan(s, x, Uref_, gdotRef_, etaMin[f]);
+            if (explicitBending && N >= 2)
             {
-                lMin = min(lMin, all.l[k]);
+                scalar lMin = GREAT;
+                for (int k = k0; k < k0 + N; ++k)
+                {
+                    lMin = min(lMin, all.l[k]);
+                }
+                const fiberCore::FiberMaterial& m = all.material[f];
+                key[f] = etaMin[f]*pow4(lMin)/(m.E*pow4(m.d));
+                keyMin = min(keyMin, key[f]);
             }
-            const fiberCore::FiberMaterial& m = all.material[f];
-            key[f] = etaMin[f]*pow4(lMin)/(m.E*pow4(m.d));
-            keyMin = min(keyMin, key[f]);
         }
-    }
+    );
     for (int f = 0; explicitBending && f < all.nFibers(); ++f)
     {
         if (all.nSegments(f) >= 2 && key[f] <= 4*keyMin)
