@@ -34,11 +34,22 @@ if which == "step":
                       material="rho 1; E 1e6; sigmaU 1e9;",
                       contact="excludedVolume nu 1; shearRateRef 1;",
                       wall="wallPatches")
-    # Known defect, found by the stability guard (fiberStepGuard): fiber 2
-    # wedged in the concave corner at x = 2 reaches |v - u| = 2.8 m/s (11
-    # |u|, growing) near t = 12.76, at a seventh of the documented contact
-    # limit. The guard warns here instead of stopping until the corner
-    # contact is fixed (the stability issue); the checks below still hold
+    # Found by the stability guard (fiberStepGuard): fiber 2, pressed into
+    # the corner of the curved floor and the wall z = -0.4, reaches |v - u|
+    # = 2.8 m/s (11 |u|) near t = 12.76, at a seventh of the documented
+    # contact limit. Diagnosed (issue 9): a period-2 oscillation of its end
+    # segment (hinge angle 0.0133 / 0.0157 / 0.0134 ... rad on alternate
+    # steps, w growing 15 % a step): the explicit contact is unstable
+    # because it is loaded. The contact stiffness is dF/d delta = (B_ev/a)
+    # F, and this flow passes THROUGH the walls, so the fiber's whole drag,
+    # about 9 beads x 6 pi eta a |u| = 1.1 N, holds it on them: F ~ 12 A_ev
+    # (A_ev = 0.09 N), twelve times the stiffness the documented rule
+    # assumes, and dt 2.5e-3 s is twice the loaded limit (1.4e-3 s). In a
+    # real flow the velocity is tangential at walls and no such load
+    # arises (pitzDailyScene, gateContraction), so a start-up rule with
+    # the full drag as the load would be far too strict; the per-step guard
+    # is what catches it (it stops the run by default). Here it warns, so
+    # that the rest of the test (no segment lost or beyond a wall) runs on
     cloud += "guard { stop false; }\n"
     makeCase(case, (-2, -1, -0.4), (2, 1, 0.4), (1, 1, 1), {}, fibers, 0.1,
              cloud, endTime=14.0, deltaT=0.0025, writeInterval=80,
