@@ -43,8 +43,11 @@ if which == "step":
     # because it is loaded. The contact stiffness is dF/d delta = (B_ev/a)
     # F, and this flow passes THROUGH the walls, so the fiber's whole drag,
     # about 9 beads x 6 pi eta a |u| = 1.1 N, holds it on them: F ~ 12 A_ev
-    # (A_ev = 0.09 N), twelve times the stiffness the documented rule
-    # assumes, and dt 2.5e-3 s is twice the loaded limit (1.4e-3 s). In a
+    # (A_ev = 0.09 N), up to twelve times the stiffness the documented
+    # rule assumes (its limit / 12 = 1.4e-3 s, an estimate: the load is
+    # shared by two walls and three segments). Measured with the guard
+    # stopping: deltaT 1e-3, 1.5e-3 and 2e-3 s run to the end, 2.5e-3 s
+    # (this case) stops at t = 12.76. In a
     # real flow the velocity is tangential at walls and no such load
     # arises (pitzDailyScene, gateContraction), so a start-up rule with
     # the full drag as the load would be far too strict; the per-step guard
