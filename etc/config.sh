@@ -16,6 +16,6 @@ fiberFoam_kitOptions="WM_COMPILER_TYPE=system WM_COMPILER=Gcc WM_PRECISION_OPTIO
 fiberFoam_testedVersion=v1912
 
 # Debian packages needed besides OpenFOAM (name:what-it-gives)
-fiberFoam_basePackages="build-essential cmake flex libeigen3-dev liblapacke-dev liblapack-dev libgtest-dev googletest libbenchmark-dev python3-numpy python3-matplotlib paraview python3-paraview xvfb xauth shellcheck"
+fiberFoam_basePackages="build-essential cmake flex libeigen3-dev liblapacke-dev liblapack-dev libgtest-dev googletest libbenchmark-dev python3-numpy python3-matplotlib paraview python3-paraview xvfb xauth shellcheck valgrind"
 # Debian packages that make up the kit (only when no OpenFOAM is sourced)
 fiberFoam_kitPackages="openfoam libopenfoam dpkg-dev"

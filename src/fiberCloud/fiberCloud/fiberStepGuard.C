@@ -20,6 +20,9 @@
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
+const Foam::scalar Foam::fiberStepGuard::hingeRateRatioMax = 1e10;
+
+
 Foam::fiberStepGuard::fiberStepGuard
 (
     const dictionary& cloudDict,
@@ -49,6 +52,7 @@ Foam::fiberStepGuard::fiberStepGuard
     overlapBound_(0),
     dtBending_(GREAT),
     dtContact_(GREAT),
+    hingeRate_(0),
     dtChecked_(-1),
     nWarnings_(0)
 {
@@ -253,6 +257,7 @@ void Foam::fiberStepGuard::start
     const fiberCore::FiberSet& all = map.fibers();
     const scalar radius = integrator.stabilityRadius();
     const bool explicitBending = bending.active() && !bending.implicit();
+    const bool implicitBending = bending.active() && bending.implicit();
 
     // The flow on every fiber's segment centres; the bending limit, by its
     // leading order eta l^4/(E d^4), for the fibers near the smallest
@@ -273,7 +278,7 @@ void Foam::fiberStepGuard::start
             const int N = all.nSegments(f);
             const int k0 = all.segBegin(f);
             scan(s, x, Uref_, gdotRef_, etaMin[f]);
-            if (explicitBending && N >= 2)
+            if ((explicitBending || implicitBending) && N >= 2)
             {
                 scalar lMin = GREAT;
                 for (int k = k0; k < k0 + N; ++k)
@@ -305,6 +310,10 @@ void Foam::fiberStepGuard::start
         }
     }
 
+    if (implicitBending)
+    {
+        hingeStiffness(all, hydro, key, etaMin);
+    }
     contactLimit(all, contact, radius);
     reduce(Uref_, maxOp<scalar>());
     reduce(gdotRef_, maxOp<scalar>());
@@ -322,8 +331,75 @@ void Foam::fiberStepGuard::start
         Info<< "; overlap bound " << overlapBound_ << " m (contact force "
             << forceBound_ << " N)";
     }
+    if (hingeRate_ > 0)
+    {
+        Info<< "; implicit bending: fastest hinge rate " << hingeRate_
+            << " 1/s, " << hingeRate_/max(gdotRef_, VSMALL)
+            << " times the shear rate ref (limit " << hingeRateRatioMax << ")";
+    }
     Info<< nl << endl;
+    checkHingeStiffness();
     checkTimeStep(dt);
+}
+
+
+void Foam::fiberStepGuard::hingeStiffness
+(
+    const fiberCore::FiberSet& all,
+    const fiberCore::HydrodynamicModel& hydro,
+    const std::vector<scalar>& key,
+    const std::vector<scalar>& etaMin
+)
+{
+    // The fastest rate is the fiber's of smallest eta l^4/(E d^4) (leading
+    // order, as for the explicit limit): the rate of that fiber only
+    int fMin = -1;
+    for (int f = 0; f < all.nFibers(); ++f)
+    {
+        if (all.nSegments(f) >= 2 && (fMin < 0 || key[f] < key[fMin]))
+        {
+            fMin = f;
+        }
+    }
+    if (fMin >= 0)
+    {
+        scalar lMin = GREAT;
+        for (int k = all.segBegin(fMin); k < all.segBegin(fMin + 1); ++k)
+        {
+            lMin = min(lMin, all.l[k]);
+        }
+        const fiberCore::FiberMaterial& m = all.material[fMin];
+        hingeRate_ = fiberCore::bendingMaxRate
+        (
+            hydro, all.nSegments(fMin), lMin, m.d, m.E, etaMin[fMin]
+        );
+        hingeWhy_ = "fiber " + Foam::name(label(all.id[fMin])) + " ("
+          + Foam::name(all.nSegments(fMin)) + " segments of " + Foam::name(lMin)
+          + " m, d " + Foam::name(m.d) + " m, E " + Foam::name(m.E)
+          + " Pa, smallest eta on it " + Foam::name(etaMin[fMin]) + " Pa s)";
+    }
+    reduce(hingeRate_, maxOp<scalar>());
+}
+
+
+void Foam::fiberStepGuard::checkHingeStiffness() const
+{
+    // Beyond about 1e10 (measured, docs/tradeStudy.md "Stability map") the
+    // round-off of the implicit hinge solve, relative to the drag that sets
+    // the fiber's rotation, turns the rotation wrong without any blow-up
+    if (hingeRate_ > hingeRateRatioMax*gdotRef_ && gdotRef_ > 0)
+    {
+        violation
+        (
+            "the hinges of " + hingeWhy_ + " relax at " + Foam::name(hingeRate_)
+          + " 1/s, " + Foam::name(hingeRate_/gdotRef_) + " times the flow's"
+          + " shear rate " + Foam::name(gdotRef_) + " 1/s (limit "
+          + Foam::name(hingeRateRatioMax) + "): too stiff for the implicit"
+          + " bending to resolve in double precision, and rigid for all"
+          + " purposes. Use fewer, longer segments (the rate falls as"
+          + " l^-4): one segment per fiber is exact for a rigid fiber"
+        );
+    }
 }
 
 

@@ -128,14 +128,34 @@ class fiberStepGuard
         string bendingWhy_;
         string contactWhy_;
 
+        //- Implicit bending: the fastest hinge relaxation rate [1/s] of the
+        //  stiffest fiber (0: none) and which fiber
+        scalar hingeRate_;
+        string hingeWhy_;
+
         //- The deltaT last checked against them
         scalar dtChecked_;
 
         //- Violations warned about (stop false)
         mutable label nWarnings_;
 
+        //- The largest implicit hinge rate over the shear rate
+        static const scalar hingeRateRatioMax;
+
 
     // Private Member Functions
+
+        //- Implicit bending: the stiffest fiber's hinge rate
+        void hingeStiffness
+        (
+            const fiberCore::FiberSet& all,
+            const fiberCore::HydrodynamicModel& hydro,
+            const std::vector<scalar>& key,
+            const std::vector<scalar>& etaMin
+        );
+
+        //- Stop if the hinges are too stiff to resolve in double precision
+        void checkHingeStiffness() const;
 
         //- Stop or warn
         void violation(const string& what) const;
