@@ -35,6 +35,7 @@ FIT_MIN = 1e-11     # ... and above 1e-11 rad (1e5 x the round-off of p)
 
 # Shear runs: ratios to Forgacs-Mason, time step, length, bow, start angle
 SHEAR_RATIOS = (0.5, 1, 2, 5, 10, 20, 40)
+SHEAR_RATIOS_FULL = (0.5, 0.75, 1, 1.5, 2, 3, 5, 7, 10, 14, 20, 28, 40, 60)
 GDOT_DT = 0.005
 GDOT_T = 100.0      # > half a Jeffery period (beadChain 89, slenderBody 81)
 SHEAR_BOW = 1e-4
@@ -99,7 +100,7 @@ def plan(full=False):
     for m in MODELS:
         for f in (COMPRESSION_FACTORS_FULL if full else COMPRESSION_FACTORS):
             runs.append(compressionRun(m, f))
-        for r in SHEAR_RATIOS:
+        for r in (SHEAR_RATIOS_FULL if full else SHEAR_RATIOS):
             runs.append(shearRun(m, r))
     runs.append(shearRun("beadChain", BREAK_RATIO, f"{breakSigmaU():.12g}",
                          "criticalAngle", tag=f"breakage-beadChain-{BREAK_RATIO:g}"))
