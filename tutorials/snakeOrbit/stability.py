@@ -55,7 +55,7 @@ and find the first buckling at mu = 8 pi eta edot L^4/(E I c) = 153.2;
 `ysCheck` reproduces it with this discretisation.
 
     stability.py [--model beadChain|slenderBody|both] [--N 16] [--rp 40]
-                 [--d 0.01] [--E ..] [--eta 1000] [--table]
+                 [--d 0.01] [--E 1e9] [--eta 1000] [--ys]
 """
 import argparse
 import math
@@ -69,7 +69,7 @@ def fiberGeometry(N, rp, d):
     return L, L/N
 
 
-def samplePoints(model, N, rp, d, eta, drag=None):
+def samplePoints(model, N, rp, d, eta):
     """Per segment: list of (r, cN, cA) about its centre, and beta_i."""
     L, l = fiberGeometry(N, rp, d)
     a = d/2
@@ -215,11 +215,12 @@ def largestRate(model, N, rp, d, eta, E, edot, symmetric=None):
 def onset(model, N, rp, d, eta, E, symmetric=None):
     """eta edot where the largest bending-mode rate crosses zero."""
     f = lambda e: largestRate(model, N, rp, d, eta, E, e/eta, symmetric)
-    lo, hi = 1e-12, 1.0
+    # bracket (the rate grows monotonically with eta edot), then bisect in log
+    lo, hi = 1e-12*E, 1e-12*E
     while f(hi) < 0:
-        hi *= 2
+        lo, hi = hi, 2*hi
     for _ in range(200):
-        mid = math.sqrt(lo*hi) if lo > 0 else hi/2
+        mid = math.sqrt(lo*hi)
         if f(mid) < 0:
             lo = mid
         else:
