@@ -139,7 +139,7 @@ def runCase(work, S, rp, nSeg, dtFactor, eta=1000.0, gdot=1.0, strain=STRAIN, gu
     if rc != 0:
         m = re.search(r"FOAM FATAL (?:IO )?ERROR.*?\n\s*\n?(.*?)\n", log, re.S)
         out["status"] = "stopped" if m and finite else "wrong"
-        out["message"] = (m.group(1).strip() if m else f"exit {rc} without a FatalError")[:200]
+        out["message"] = (m.group(1).strip() if m else f"exit {rc} without a FatalError")[:600]
         return out
     if not finite:
         out.update(status="wrong", message="a written field holds nan or inf")

@@ -320,6 +320,14 @@ void Foam::fiberStepGuard::start
     reduce(etaMax_, maxOp<scalar>());
     overlapLimit(all, contact);
 
+    logLimits();
+    checkHingeStiffness();
+    checkTimeStep(dt);
+}
+
+
+void Foam::fiberStepGuard::logLimits() const
+{
     Info<< "fiberCloud " << cloudName_ << ": guard: U_ref " << Uref_
         << " m/s, shear rate ref " << gdotRef_ << " 1/s (sampled), explicit"
         << " limits: bending "
@@ -338,8 +346,6 @@ void Foam::fiberStepGuard::start
             << " times the shear rate ref (limit " << hingeRateRatioMax << ")";
     }
     Info<< nl << endl;
-    checkHingeStiffness();
-    checkTimeStep(dt);
 }
 
 

@@ -154,6 +154,9 @@ class fiberStepGuard
             const std::vector<scalar>& etaMin
         );
 
+        //- The start-up log line: references and limits
+        void logLimits() const;
+
         //- Stop if the hinges are too stiff to resolve in double precision
         void checkHingeStiffness() const;
 
