@@ -439,6 +439,7 @@ void Foam::fiberChainMap::gather
     fibers_.vHist.clear();
     fibers_.wHist.clear();
     fibers_.hasHistory.clear();
+    fibers_.dtHist.clear();
     fibers_.material.clear();
     fibers_.id.clear();
     fibers_.segOffset.assign(1, 0);

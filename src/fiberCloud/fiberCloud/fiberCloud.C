@@ -557,6 +557,13 @@ void Foam::fiberCloud::fiberStep(const scalar t0, const scalar dt)
 
     double tp = profile_.start();
     map_->gather(*this, E_, sigmaU_, state_.nextFiberId());
+    // The step of the AB2 history (variable-step coefficients when the
+    // solver's step or the sub-cycle changes; restored at a restart)
+    std::fill
+    (
+        map_->fibers().dtHist.begin(), map_->fibers().dtHist.end(),
+        state_.lastFiberDeltaT()
+    );
     crossings_->beforeStep(map_->fibers());
     profile_.stop(fiberProfile::gather, tp);
     if (contacts_->active())
@@ -566,6 +573,7 @@ void Foam::fiberCloud::fiberStep(const scalar t0, const scalar dt)
         profile_.stop(fiberProfile::contacts, tp);
     }
     step(t0, dt);
+    state_.lastFiberDeltaT() = dt;
     tp = profile_.start();
     if (breakage_->active())
     {

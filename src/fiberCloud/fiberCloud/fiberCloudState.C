@@ -62,6 +62,7 @@ Foam::fiberCloudState::fiberCloudState
     etaRef_(0),
     time_(mesh.time().value()),
     lastDeltaT_(mesh.time().deltaTValue()),
+    lastFiberDeltaT_(0),
     restored_(false),
     nEvolve_(0)
 {}
@@ -96,6 +97,8 @@ void Foam::fiberCloudState::read()
     // The clock (written by this build; older states have none)
     restored_ = state.readIfPresent("time", time_);
     state.readIfPresent("deltaT", lastDeltaT_);
+    // (older states have none: the first AB2 step takes its step's length)
+    state.readIfPresent("fiberDeltaT", lastFiberDeltaT_);
     Info<< "fiberCloud " << cloudName_ << ": restart state from "
         << state.objectPath() << ": step " << totalSteps_
         << ", next fiber id " << nextFiberId_;
@@ -139,6 +142,7 @@ void Foam::fiberCloudState::write() const
     state.add("etaRef", etaRef_);
     state.add("time", time_);
     state.add("deltaT", lastDeltaT_);
+    state.add("fiberDeltaT", lastFiberDeltaT_);
     state.add("timeHex", string(hexClock(time_)));
     const unsigned prec = IOstream::defaultPrecision(17);
     state.regIOobject::writeObject

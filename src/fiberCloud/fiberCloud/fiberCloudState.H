@@ -75,6 +75,10 @@ class fiberCloudState
         scalar time_;
         scalar lastDeltaT_;
 
+        //- The last fiber step [s] (a sub-cycle's; 0: unknown): the step of
+        //  the AB2 history, for the variable-step coefficients
+        scalar lastFiberDeltaT_;
+
         //- The clock and deltaT came from fiberCloudState
         bool restored_;
 
@@ -163,6 +167,11 @@ public:
             scalar lastDeltaT() const
             {
                 return lastDeltaT_;
+            }
+
+            scalar& lastFiberDeltaT()
+            {
+                return lastFiberDeltaT_;
             }
 
             bool restored() const

@@ -148,10 +148,15 @@ SolveStatus AdamsBashforth2Integrator::advance
     const int N = fibers.nSegments(f);
     const int k0 = fibers.segBegin(f);
 
-    // r_eff = beta0 r^n + beta1 r^{n-1}; without history: Euler
+    // r_eff = beta0 r^n + beta1 r^{n-1}; without history: Euler. A step
+    // dt after a step dtHist (ratio q = dt/dtHist): the line through the
+    // two rates, integrated over the new step, beta0 = 1 + q/2,
+    // beta1 = -q/2 (1.5 and -0.5 when q = 1, also for dtHist 0: unknown)
     const bool hist = fibers.hasHistory[f];
-    const double beta0 = hist ? 1.5 : 1.0;
-    const double beta1 = hist ? -0.5 : 0.0;
+    const double dtPrev = fibers.dtHist[f];
+    const double q = dtPrev > 0 ? dt/dtPrev : 1.0;
+    const double beta0 = hist ? (q == 1.0 ? 1.5 : 1.0 + 0.5*q) : 1.0;
+    const double beta1 = hist ? (q == 1.0 ? -0.5 : -0.5*q) : 0.0;
 
     const SolveStatus st = bending.active && bending.implicit
         ? imex(stepper, fibers, f, flow, t, dt, loads, beta0, beta1)
@@ -166,6 +171,7 @@ SolveStatus AdamsBashforth2Integrator::advance
     std::copy(sc.va.begin(), sc.va.begin() + N, &fibers.vHist[k0]);
     std::copy(sc.wa.begin(), sc.wa.begin() + N, &fibers.wHist[k0]);
     fibers.hasHistory[f] = 1;
+    fibers.dtHist[f] = dt;
 
     FiberStepper::move(fibers, f, dt);
     return st;

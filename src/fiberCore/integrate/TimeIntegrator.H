@@ -16,7 +16,9 @@ Description
     bending: backward Euler on the hinge moments in the same solve).
 
     AdamsBashforth2Integrator: r = 3/2 r^n - 1/2 r^{n-1} (Euler on a
-    fiber's first step, which has no history). With implicit bending,
+    fiber's first step, which has no history); after a step of another
+    length (FiberSet::dtHist, ratio q = dt/dtHist) the variable-step form
+    r = (1 + q/2) r^n - (q/2) r^{n-1}, second order for any q. With implicit bending,
     IMEX: AB2 on flow and loads, backward Euler on bending, in a second
     solve with the same resistance matrix.
 

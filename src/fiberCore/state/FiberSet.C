@@ -45,6 +45,7 @@ int FiberSet::addFiber
         wHist.push_back(Vector3::Zero());
     }
     hasHistory.push_back(0);
+    dtHist.push_back(0);
     material.push_back(m);
     if (fiberId < 0)
     {
@@ -164,6 +165,8 @@ int FiberSet::splitFiber(int f, int h)
     material.insert(material.begin() + f + 1, material[f]);
     hasHistory[f] = 0;
     hasHistory.insert(hasHistory.begin() + f + 1, char(0));
+    dtHist[f] = 0;
+    dtHist.insert(dtHist.begin() + f + 1, 0.0);
     id[f] = nextId++;
     id.insert(id.begin() + f + 1, nextId++);
     return f + 1;

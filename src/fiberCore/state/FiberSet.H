@@ -81,6 +81,10 @@ public:
         //- Per fiber: vHist/wHist valid (else the next AB2 step is Euler)
         std::vector<char> hasHistory;
 
+        //- Per fiber: the step [s] that made vHist/wHist; 0: the same as
+        //  the next step (constant-step AB2)
+        std::vector<double> dtHist;
+
         //- Per fiber material
         std::vector<FiberMaterial> material;
 

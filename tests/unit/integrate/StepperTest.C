@@ -338,3 +338,82 @@ TEST(Stepper, UniformAndRigidRotationOverManySteps)
         EXPECT_NEAR(fr.hingeAngle(0, h), start.hingeAngle(0, h), 1e-12);
     }
 }
+
+
+namespace
+{
+    //- One rigid rod (rp 10, one segment, slenderBody: Jeffery with Cox's
+    //  re exactly) from 45 degrees in the shear plane to t = 6, steps
+    //  alternating h and 2h; constantCoefficients forgets the step ratio
+    //  (dtHist 0 before every step: the constant-step AB2 of before).
+    //  Error: the largest distance of p from the exact Jeffery direction
+    //  over the steps (the exact one by RK4 with 1e-4: error 1e-15)
+    double alternatingStepsError(double h, bool constantCoefficients)
+    {
+        SimpleShearFlow shear(1.0, 1.0);
+        SlenderBody hydro;
+        StepperSettings set;
+        set.scheme = TimeScheme::adamsBashforth2;
+        FiberSet fs;
+        const Vector3 p0 = Vector3(1, 1, 0).normalized();
+        fs.addStraightFiber(Vector3::Zero(), p0, 10, 1, FiberMaterial{1.0, 1e9, 0});
+        FiberStepper stepper(hydro, set, 1);
+        const double re = SlenderBody::coxRe(10);
+        const double lam = (re*re - 1)/(re*re + 1);
+        auto jeff = [lam](const Vector3& p)
+        {
+            const Vector3 Lp(p.y(), 0, 0);                     // L p, L = e_x e_y
+            const Vector3 LTp(0, p.x(), 0);
+            const Vector3 Wp = 0.5*(Lp - LTp), Dp = 0.5*(Lp + LTp);
+            return Vector3(Wp + lam*(Dp - p.dot(Dp)*p));
+        };
+        Vector3 pe = p0;
+        double t = 0, te = 0, err = 0;
+        for (int n = 0; t < 6 - 1e-12; ++n)
+        {
+            const double dt = n % 2 ? 2*h : h;
+            if (constantCoefficients)
+            {
+                fs.dtHist[0] = 0;
+            }
+            EXPECT_TRUE(stepper.step(fs, shear, t, dt).ok());
+            t += dt;
+            for (; te < t - 1e-13; te += 1e-4)                 // exact to t
+            {
+                const double k = std::min(1e-4, t - te);
+                const Vector3 k1 = jeff(pe), k2 = jeff(pe + 0.5*k*k1);
+                const Vector3 k3 = jeff(pe + 0.5*k*k2), k4 = jeff(pe + k*k3);
+                pe = (pe + k/6*(k1 + 2*k2 + 2*k3 + k4)).normalized();
+                if (k < 1e-4)
+                {
+                    te = t - 1e-4;
+                }
+            }
+            err = std::max(err, (fs.p[0] - pe).norm());
+        }
+        return err;
+    }
+}
+
+
+TEST(Stepper, VariableStepAB2IsSecondOrder)
+{
+    // Steps alternating h, 2h (ratios q = 2, 1/2). With the variable-step
+    // coefficients (1 + q/2, -q/2) AB2 stays second order: halving h
+    // divides the error by 4 (accepted 3.4..4.6, the O(h^3) rest at these
+    // h is below 10 %); with the constant-step coefficients (3/2, -1/2)
+    // each step makes an O(h^2) error in the integral of the rate line, so
+    // the global error is first order (ratio below 2.6) and, at the finest
+    // h, many times the variable-step one
+    const double v1 = alternatingStepsError(0.02, false);
+    const double v2 = alternatingStepsError(0.01, false);
+    const double c1 = alternatingStepsError(0.02, true);
+    const double c2 = alternatingStepsError(0.01, true);
+    std::printf("alternating h, 2h: variable-step AB2 %.3e %.3e (ratio %.3f), "
+        "constant-step coefficients %.3e %.3e (ratio %.3f)\n",
+        v1, v2, v1/v2, c1, c2, c1/c2);
+    EXPECT_GT(v1/v2, 3.4);
+    EXPECT_LT(v1/v2, 4.6);
+    EXPECT_LT(c1/c2, 2.6);
+    EXPECT_LT(5*v2, c2);
+}
