@@ -17,7 +17,11 @@ Description
     flowProvider, integrator, bending: see fiberCloud.H). Each time step
     the cloud gathers its chains, solves their rates in the flow
     (fiberCore), moves the segments and writes the cloud at write times.
-    The time step is the case's deltaT.
+    The time step is the case's deltaT, or with "adjustTimeStep yes;" (and
+    maxDeltaT) in system/controlDict the fibers' own: the largest rotation,
+    hinge-angle change and, with contacts, displacement and contact load
+    per step (fiberTimeStepControl.H, docs/model.md "Adaptive time
+    stepping").
 
     Contact, walls, friction and breakage are sub-models of the cloud
     (fiberCloud.H). Not in this build: parallel runs ("-parallel" stops
@@ -144,9 +148,29 @@ int main(int argc, char *argv[])
     // SIGTERM or Ctrl-C: the current step ends and its time is written
     // (stopAt writeNow in a runTimeModifiable controlDict: Time's own, it
     // makes the next step the last and a write time; logged below)
-    catchStopSignals();
-    while (runTime.loop())
+    // Adaptive time stepping, as OpenFOAM's solvers: adjustTimeStep and
+    // maxDeltaT in system/controlDict; the limits are the fibers' own
+    // (fiberTimeStepControl.H)
+    const bool adjust =
+        runTime.controlDict().getOrDefault<bool>("adjustTimeStep", false);
+    const scalar maxDeltaT =
+        runTime.controlDict().getOrDefault<scalar>("maxDeltaT", GREAT);
+    if (adjust)
     {
+        fibers.adjustTimeStep();
+    }
+
+    catchStopSignals();
+    bool first = true;
+    while (runTime.run())
+    {
+        if (adjust && !first)
+        {
+            runTime.setDeltaT(fibers.nextDeltaT(maxDeltaT));
+            Info<< "deltaT = " << runTime.deltaTValue() << endl;
+        }
+        first = false;
+        ++runTime;
         fibers.evolve();
 
         if (stopSignal)

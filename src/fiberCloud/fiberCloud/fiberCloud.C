@@ -10,6 +10,7 @@
 #include "fiberProgressLog.H"
 #include "fiberOrientationRecords.H"
 #include "fiberStepGuard.H"
+#include "fiberTimeStepControl.H"
 #include "fiberBreakageRecords.H"
 #include "fiberEulerianFields.H"
 #include "HashSet.H"
@@ -249,6 +250,7 @@ void Foam::fiberCloud::readProperties()
     breakageRecords_.reset(new fiberBreakageRecords(mesh_.time(), name()));
 
     guard_.reset(new fiberStepGuard(dict, name()));
+    dtControl_.reset(new fiberTimeStepControl(dict));
     makeStepper();
 }
 
@@ -410,6 +412,36 @@ void Foam::fiberCloud::contactLoads()
         map_->fibers(), map_->family(), map_->familyIndex()
     );
     guard_->checkOverlap(map_->fibers(), *contact_, state_.time());
+    if (dtControl_->active())
+    {
+        dtControl_->contactLoad(contact_->largest().fN, guard_->forceBound());
+    }
+}
+
+
+void Foam::fiberCloud::adjustTimeStep()
+{
+    if (!dtControl_)
+    {
+        FatalErrorInFunction
+            << "Cloud " << name() << " was constructed without dynamics"
+            << abort(FatalError);
+    }
+    dtControl_->activate(contact_->active());
+    Info<< "fiberCloud " << name() << ": adjustTimeStep: deltaT from the"
+        << " fibers' rotation, hinge-angle change"
+        << (contact_->active() ? ", displacement and contact load" : "")
+        << " per step (adjustTimeStepCoeffs; docs/model.md \"Adaptive time"
+        << " stepping\")" << nl << endl;
+}
+
+
+Foam::scalar Foam::fiberCloud::nextDeltaT(const scalar dtMax)
+{
+    return dtControl_->nextDeltaT
+    (
+        state_.lastDeltaT(), min(dtMax, 0.5*guard_->explicitLimit())
+    );
 }
 
 
@@ -446,8 +478,17 @@ void Foam::fiberCloud::step(const scalar t0, const scalar dt)
         {
             tSample += fiberProfile::ticks() - tSet;
         }
+        if (dtControl_->active())
+        {
+            dtControl_->beforeFiber(all, f);
+        }
         const fiberCore::SolveStatus st =
             stepper_->stepFiber(all, f, flow, t0, dt, loads);
+        if (dtControl_->active())
+        {
+            dtControl_->afterFiber(all, f);
+            dtControl_->flowRate(stepper_->samples());
+        }
 
         const int N = all.nSegments(f);
         bool finite = st.ok();

@@ -161,6 +161,7 @@ class fiberContactManager;
 class fiberProgressLog;
 class fiberOrientationRecords;
 class fiberStepGuard;
+class fiberTimeStepControl;
 class fiberCrossingRecords;
 class fiberBreakageRecords;
 
@@ -206,6 +207,7 @@ class fiberCloud
         std::unique_ptr<fiberProgressLog> log_;
         std::unique_ptr<fiberOrientationRecords> orientations_;
         std::unique_ptr<fiberStepGuard> guard_;
+        std::unique_ptr<fiberTimeStepControl> dtControl_;
 
         //- Total length at the start of this run and the length that left
         //  through outlets since [m] (the guard's length invariant)
@@ -375,6 +377,12 @@ public:
         {
             return state_.lastDeltaT();
         }
+
+        //- Adaptive time stepping (fiberFoam, controlDict adjustTimeStep):
+        //  turn the measures on; the next deltaT after the last step, at
+        //  most dtMax and half the guard's explicit limits
+        void adjustTimeStep();
+        scalar nextDeltaT(const scalar dtMax);
 
         //- The final lines (dynamics only): fibers left per outlet, fibers
         //  parked beyond boundaries that are no outlets

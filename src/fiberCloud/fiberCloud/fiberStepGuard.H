@@ -257,6 +257,18 @@ public:
         //- Check deltaT against the limits (again when it changed)
         void checkTimeStep(const scalar dt);
 
+        //- The smallest explicit limit [s] (GREAT: none)
+        scalar explicitLimit() const
+        {
+            return min(dtBending_, dtContact_);
+        }
+
+        //- The load of the overlap bound [N] (0: no contact law)
+        scalar forceBound() const
+        {
+            return forceBound_;
+        }
+
         //- After the contact loads of the step from t0: the deepest
         //  contact against the overlap bound
         void checkOverlap
