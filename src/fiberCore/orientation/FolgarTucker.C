@@ -45,22 +45,70 @@ Matrix3 closeA4D(const Matrix3& A, const Matrix3& D, Closure closure)
 }
 
 
+Matrix3 closeA4DPlanar
+(
+    const Matrix3& A,
+    const Matrix3& D,
+    const Vector3& n,
+    Closure closure
+)
+{
+    const double AD = A.cwiseProduct(D).sum();
+    const Matrix3 quad = A*AD;
+    if (closure == Closure::quadratic)
+    {
+        return quad;
+    }
+
+    // The 2-D linear closure contracted with D (D symmetric, in the
+    // plane), the 3-D algebra with d_ij -> P_ij (P D = D P = D):
+    //   -(1/24)(tr(D) P + 2 D) + (1/6)(tr(D) A + 2 A D + 2 D A + (A:D) P)
+    const Matrix3 P = Matrix3::Identity() - n*n.transpose();
+    const double trD = D.trace();
+    const Matrix3 lin =
+        -(1.0/24.0)*(trD*P + 2.0*D)
+      + (1.0/6.0)*(trD*A + 2.0*(A*D) + 2.0*(D*A) + AD*P);
+
+    // det_2 A: product of the in-plane eigenvalues (the third is 0)
+    const double trA = A.trace();
+    const double det2 = 0.5*(trA*trA - (A*A).trace());
+    const double f = 1.0 - 4.0*det2;
+    return (1.0 - f)*lin + f*quad;
+}
+
+
 Matrix3 rate
 (
     const Matrix3& A,
     const Matrix3& gradU,
     double CI,
     double lambda,
-    Closure closure
+    Closure closure,
+    const Vector3& planeNormal
 )
 {
-    const Matrix3 W = 0.5*(gradU - gradU.transpose());
-    const Matrix3 D = 0.5*(gradU + gradU.transpose());
+    const double nn = planeNormal.squaredNorm();
+    if (nn == 0)
+    {
+        const Matrix3 W = 0.5*(gradU - gradU.transpose());
+        const Matrix3 D = 0.5*(gradU + gradU.transpose());
+        const double gdot = std::sqrt(2.0*D.cwiseProduct(D).sum());
+
+        return W*A - A*W
+          + lambda*(D*A + A*D - 2.0*closeA4D(A, D, closure))
+          + 2.0*CI*gdot*(Matrix3::Identity() - 3.0*A);
+    }
+
+    const Vector3 n = planeNormal/std::sqrt(nn);
+    const Matrix3 P = Matrix3::Identity() - n*n.transpose();
+    const Matrix3 L = P*gradU*P;
+    const Matrix3 W = 0.5*(L - L.transpose());
+    const Matrix3 D = 0.5*(L + L.transpose());
     const double gdot = std::sqrt(2.0*D.cwiseProduct(D).sum());
 
     return W*A - A*W
-      + lambda*(D*A + A*D - 2.0*closeA4D(A, D, closure))
-      + 2.0*CI*gdot*(Matrix3::Identity() - 3.0*A);
+      + lambda*(D*A + A*D - 2.0*closeA4DPlanar(A, D, n, closure))
+      + 2.0*CI*gdot*(P - 2.0*A);
 }
 
 
@@ -72,14 +120,15 @@ Matrix3 rk4Step
     double dt,
     double CI,
     double lambda,
-    Closure closure
+    Closure closure,
+    const Vector3& n
 )
 {
     const Matrix3 Lh = gradU(t + 0.5*dt);
-    const Matrix3 k1 = rate(A, gradU(t), CI, lambda, closure);
-    const Matrix3 k2 = rate(A + 0.5*dt*k1, Lh, CI, lambda, closure);
-    const Matrix3 k3 = rate(A + 0.5*dt*k2, Lh, CI, lambda, closure);
-    const Matrix3 k4 = rate(A + dt*k3, gradU(t + dt), CI, lambda, closure);
+    const Matrix3 k1 = rate(A, gradU(t), CI, lambda, closure, n);
+    const Matrix3 k2 = rate(A + 0.5*dt*k1, Lh, CI, lambda, closure, n);
+    const Matrix3 k3 = rate(A + 0.5*dt*k2, Lh, CI, lambda, closure, n);
+    const Matrix3 k4 = rate(A + dt*k3, gradU(t + dt), CI, lambda, closure, n);
     return A + (dt/6.0)*(k1 + 2.0*k2 + 2.0*k3 + k4);
 }
 
@@ -94,7 +143,8 @@ std::vector<Matrix3> integrate
     double CI,
     double lambda,
     Closure closure,
-    const std::vector<double>& outTimes
+    const std::vector<double>& outTimes,
+    const Vector3& n
 )
 {
     if (nSteps < 1 || !(t1 >= t0))
@@ -137,7 +187,7 @@ std::vector<Matrix3> integrate
         // Advance while the next step time does not pass tk
         while (step < nSteps && t0 + (step + 1)*dt <= tk + snap)
         {
-            A = rk4Step(A, gradU, t, dt, CI, lambda, closure);
+            A = rk4Step(A, gradU, t, dt, CI, lambda, closure, n);
             ++step;
             t = (step == nSteps) ? t1 : t0 + step*dt;
         }
@@ -148,7 +198,7 @@ std::vector<Matrix3> integrate
         }
         else
         {
-            out.push_back(rk4Step(A, gradU, t, h, CI, lambda, closure));
+            out.push_back(rk4Step(A, gradU, t, h, CI, lambda, closure, n));
         }
         ++k;
     }
@@ -190,7 +240,8 @@ FitResult fitCI
     Closure closure,
     double CImax,
     double relTol,
-    int nScan
+    int nScan,
+    const Vector3& planeNormal
 )
 {
     if (times.empty() || times.size() != Ameasured.size())
@@ -200,6 +251,39 @@ FitResult fitCI
             "FolgarTucker::fitCI: need as many measured tensors as times (> 0)"
         );
     }
+    const double t1 = times.back();
+    return fitCI
+    (
+        Ameasured,
+        [&](double CI)
+        {
+            return integrate
+            (
+                A0, gradU, t0, t1, nSteps, CI, lambda, closure, times,
+                planeNormal
+            );
+        },
+        CImax, relTol, nScan
+    );
+}
+
+
+FitResult fitCI
+(
+    const std::vector<Matrix3>& Ameasured,
+    const OrientationModel& model,
+    double CImax,
+    double relTol,
+    int nScan
+)
+{
+    if (Ameasured.empty())
+    {
+        throw std::invalid_argument
+        (
+            "FolgarTucker::fitCI: need measured tensors"
+        );
+    }
     if (!(CImax > 0) || !(relTol > 0) || nScan < 2)
     {
         throw std::invalid_argument
@@ -207,20 +291,12 @@ FitResult fitCI
             "FolgarTucker::fitCI: need CImax > 0, relTol > 0, nScan >= 2"
         );
     }
-    const double t1 = times.back();
 
     FitResult r;
     auto S = [&](double CI)
     {
         ++r.nEvaluations;
-        return squaredResidual
-        (
-            integrate
-            (
-                A0, gradU, t0, t1, nSteps, CI, lambda, closure, times
-            ),
-            Ameasured
-        );
+        return squaredResidual(model(CI), Ameasured);
     };
 
     // Coarse scan: bracket the best of nScan + 1 points
@@ -275,6 +351,17 @@ FitResult fitCI
         r.residual = SBest;
     }
     return r;
+}
+
+
+
+double sensitivity(const OrientationModel& model, double CI, double h)
+{
+    const double lo = std::max(0.0, CI - h);
+    const double hi = lo + 2.0*h;
+    const std::vector<Matrix3> Am = model(lo);
+    const std::vector<Matrix3> Ap = model(hi);
+    return std::sqrt(squaredResidual(Ap, Am))/(hi - lo);
 }
 
 } // End namespace FolgarTucker

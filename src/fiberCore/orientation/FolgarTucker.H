@@ -27,11 +27,31 @@ Description
                            + A_kl d_ij + A_jl d_ik + A_jk d_il),
       exact for the isotropic state (f = 0) and, like the quadratic
       closure, for a single orientation (det A = 0, f = 1).
-    Both closures overstate the steady A11 in simple shear by about 0.1 to
-    0.2 against the closure-free (distribution-function) solution, so a C_I
-    fitted through a closure is biased (it compensates the closure's error).
-    A closure-free option (the orientation distribution itself, or a fitted
-    orthotropic closure) is missing.
+    Both closures overstate the steady A11 in simple shear against the
+    closure-free (distribution-function) solution, so a C_I fitted through
+    a closure is biased (it compensates the closure's error). The
+    closure-free option is BrownianOrientation.H (an ensemble of
+    orientations under Jeffery's equation and rotary diffusion).
+
+    Planar (2-D) form, for runs in a plane with unit normal n (a non-zero
+    planeNormal; zero: 3-D). With P = Id - n n^T, A in the plane (A n = 0,
+    tr A = 1) and the in-plane gradient P L P:
+
+        dA/dt = W A - A W + lambda (D A + A D - 2 A4:D) + 2 C_I gdot (P - 2 A)
+
+    The diffusion term is rotary diffusion on the circle: for
+    p = (cos phi, sin phi), d^2(p p^T)/dphi^2 = 2 P - 4 p p^T, so
+    D_r d^2psi/dphi^2 gives dA/dt = D_r (2 P - 4 A) = 2 D_r (P - 2 A)
+    with D_r = C_I gdot (3-D: the sphere's Laplacian on p p^T gives
+    2 D_r (Id - 3 A)); A - P/2 decays as exp(-4 D_r t) (3-D: A - Id/3 as
+    exp(-6 D_r t)). The planar closures: quadratic A (A:D); hybrid with
+    the 2-D linear closure
+        A4_lin = -(1/24)(P_ij P_kl + P_ik P_jl + P_il P_jk)
+                 + (1/6)(A_ij P_kl + A_ik P_jl + A_il P_jk
+                         + A_kl P_ij + A_jl P_ik + A_jk P_il),
+    exact for the planar isotropic state A = P/2, and f = 1 - 4 det_2 A,
+    det_2 A = ((tr A)^2 - tr(A^2))/2 the product of the in-plane
+    eigenvalues (f = 0 at P/2, 1 for a single orientation).
 
     Integration: classical RK4 with nSteps fixed steps dt = (t1 - t0)/nSteps;
     an output time between two steps is reached by one shorter RK4 step from
@@ -87,20 +107,35 @@ enum class Closure
 //- Velocity gradient along the pathline, L_ij = du_i/dx_j at time t
 using VelocityGradient = std::function<Matrix3(double)>;
 
+//- Model orientation tensors at the fit's times for a given C_I
+using OrientationModel = std::function<std::vector<Matrix3>(double CI)>;
+
 //- Shape factor lambda = (rp^2 - 1)/(rp^2 + 1)
 double shapeFactor(double rp);
 
-//- A4:D from the closure, D symmetric
+//- A4:D from the closure, D symmetric (3-D)
 Matrix3 closeA4D(const Matrix3& A, const Matrix3& D, Closure closure);
 
-//- dA/dt of the Folgar-Tucker equation
+//- A4:D from the planar closure (plane normal n, unit), D symmetric and
+//  in the plane
+Matrix3 closeA4DPlanar
+(
+    const Matrix3& A,
+    const Matrix3& D,
+    const Vector3& n,
+    Closure closure
+);
+
+//- dA/dt of the Folgar-Tucker equation; planeNormal non-zero: the planar
+//  form in the plane normal to it (gradU projected into the plane)
 Matrix3 rate
 (
     const Matrix3& A,
     const Matrix3& gradU,
     double CI,
     double lambda,
-    Closure closure
+    Closure closure,
+    const Vector3& planeNormal = Vector3::Zero()
 );
 
 //- One classical RK4 step of size dt from (t, A)
@@ -112,7 +147,8 @@ Matrix3 rk4Step
     double dt,
     double CI,
     double lambda,
-    Closure closure
+    Closure closure,
+    const Vector3& planeNormal = Vector3::Zero()
 );
 
 //- A at the output times outTimes (non-decreasing, in [t0, t1]), from A0
@@ -127,7 +163,8 @@ std::vector<Matrix3> integrate
     double CI,
     double lambda,
     Closure closure,
-    const std::vector<double>& outTimes
+    const std::vector<double>& outTimes,
+    const Vector3& planeNormal = Vector3::Zero()
 );
 
 //- Sum of squared Frobenius norms sum_k ||A_k - B_k||_F^2
@@ -165,8 +202,26 @@ FitResult fitCI
     Closure closure,
     double CImax = 0.1,
     double relTol = 1e-7,
+    int nScan = 10,
+    const Vector3& planeNormal = Vector3::Zero()
+);
+
+//- The same fit for any model of A(t_k; C_I) (e.g. the closure-free
+//  BrownianOrientation ensemble): minimise
+//  S(C_I) = sum_k ||model(C_I)[k] - A_k||_F^2 over [0, CImax]
+FitResult fitCI
+(
+    const std::vector<Matrix3>& Ameasured,
+    const OrientationModel& model,
+    double CImax = 0.1,
+    double relTol = 1e-7,
     int nScan = 10
 );
+
+//- Sensitivity ||s|| = sqrt(sum_k ||dA_k/dC_I||_F^2) at C_I (one-sided
+//  difference of step h at C_I = 0, central otherwise): the linearised
+//  fit moves C_I by <s, N>/||s||^2 <= ||N||/||s|| for data errors N
+double sensitivity(const OrientationModel& model, double CI, double h);
 
 } // End namespace FolgarTucker
 } // End namespace fiberCore
