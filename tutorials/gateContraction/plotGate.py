@@ -22,7 +22,8 @@ directory:
     flowCheck.csv                 per flow: pressure drop, Re, and the
                                   Moplen 500 / Moplen 3307 comparison
     summary.csv                   per pair: cuts per fiber, mean lengths
-                                  before and after the gate (also printed)
+                                  before and after the gate, C_I per
+                                  control volume of fiberFitCI (also printed)
 """
 import csv
 import glob
@@ -205,6 +206,22 @@ for r in flowRows:
     print("  " + ", ".join(f"{k} {fmt(v)}" for k, v in r.items()))
 
 # ------------------------------------------------------------------- pairs
+def fitCI(case):
+    """C_I per control volume from fiberFitCI's summary.csv (NaN where the
+    volume was skipped: too few fibers near its pathline)"""
+    out = {}
+    path = f"{case}/postProcessing/fiberFitCI/summary.csv"
+    if not os.path.isfile(path):
+        return out
+    with open(path) as f:
+        for r in csv.DictReader(line for line in f if not line.startswith("#")):
+            ok = r["status"] == "fitted"
+            out[f"CI_{r['name']}"] = float(r["CI"]) if ok else float("nan")
+            out[f"ciFloor_{r['name']}"] = float(r["ciFloor"]) if ok else float("nan")
+            out[f"fibersNear_{r['name']}"] = f"{r['minFibers']}-{r['maxFibers']}"
+    return out
+
+
 summary, distRows, orientRows, cutRows, pairs = [], [], [], [], {}
 bins = np.linspace(-90, 90, 19)
 for case in cases:
@@ -269,7 +286,8 @@ for case in cases:
         "cutsExpansion": regions["expansion"], "cutsCavity": regions["cavity"],
         "cutsDecelerating": int(nDecel),
         "thetaCritMedian": float(np.median([float(r["thetaCrit"]) for r in cuts]))
-        if cuts else float("nan")})
+        if cuts else float("nan"),
+        **fitCI(case)})
 
 
 def writeCsv(path, rows):
@@ -290,6 +308,7 @@ writeCsv("breakage.csv", cutRows)
 cols = ["pair", "fibersSeeded", "cuts", "cutsPerFiber", "fibersAfterGate",
         "meanL_before_mm", "meanL_after_mm", "weightedL_before_mm",
         "weightedL_after_mm", "cutsGate", "cutsExpansion", "cutsDecelerating"]
+cols += [k for k in summary[0] if k.startswith("CI_")] if summary else []
 print("\nSummary (summary.csv; lengths from the crossing records):")
 print("  " + " ".join(f"{c:>16}" if i else f"{c:<18}" for i, c in enumerate(cols)))
 for r in summary:

@@ -73,17 +73,16 @@ namespace
         double h,
         const Vector3& n,
         bool planar,
-        NormalStream& normal
+        const Vector3& xi
     )
     {
         if (planar)
         {
             // Rotation about n by sqrt(2 D h) xi: exact on the circle
-            const double a = std::sqrt(2.0*D*h)*normal.next();
+            const double a = std::sqrt(2.0*D*h)*xi(0);
             const Vector3 q = n.cross(p);
             return std::cos(a)*p + std::sin(a)*q;
         }
-        const Vector3 xi(normal.next(), normal.next(), normal.next());
         const Vector3 t = xi - p.dot(xi)*p;
         return (p + std::sqrt(2.0*D*h)*t).normalized();
     }
@@ -153,10 +152,12 @@ std::vector<Matrix3> integrate
     const Vector3 n = planar ? Vector3(o.planeNormal/std::sqrt(nn)) : Vector3::Zero();
     const Matrix3 P = Matrix3::Identity() - n*n.transpose();
 
+    // Members per orientation: replicas, or replicas antithetic pairs
+    const int nRep = o.antithetic ? 2*o.replicas : o.replicas;
     std::vector<Vector3> p;
     std::vector<double> wm;
-    p.reserve(p0.size()*o.replicas);
-    wm.reserve(p0.size()*o.replicas);
+    p.reserve(p0.size()*nRep);
+    wm.reserve(p0.size()*nRep);
     double wSum = 0;
     for (std::size_t i = 0; i < p0.size(); ++i)
     {
@@ -169,11 +170,11 @@ std::vector<Matrix3> integrate
                 " (or normal to the plane) or a weight negative"
             );
         }
-        for (int r = 0; r < o.replicas; ++r)
+        for (int r = 0; r < nRep; ++r)
         {
             p.push_back(q.normalized());
-            wm.push_back(w[i]/o.replicas);
-            wSum += w[i]/o.replicas;
+            wm.push_back(w[i]/nRep);
+            wSum += w[i]/nRep;
         }
     }
     if (!(wSum > 0))
@@ -207,13 +208,28 @@ std::vector<Matrix3> integrate
             const Matrix3 L0 = P*gradU(ts)*P;
             const Matrix3 Lh = P*gradU(ts + 0.5*h)*P;
             const Matrix3 L1 = P*gradU(ts + h)*P;
-            const double D = Dr(ts + 0.5*h);
-            for (Vector3& pm : p)
+            const double D = std::max(Dr(ts + 0.5*h), 0.0);
+            Vector3 xi = Vector3::Zero();
+            for (std::size_t m = 0; m < p.size(); ++m)
             {
-                pm = rk4Jeffery(pm, L0, Lh, L1, h, o.lambda);
+                p[m] = rk4Jeffery(p[m], L0, Lh, L1, h, o.lambda);
                 // The deviates are drawn even at D = 0: the same stream
-                // for every D (common random numbers)
-                pm = diffuse(pm, std::max(D, 0.0), h, n, planar, normal);
+                // for every D (common random numbers); the odd member of
+                // an antithetic pair takes its partner's -xi
+                if (!o.antithetic || m % 2 == 0)
+                {
+                    xi(0) = normal.next();
+                    if (!planar)
+                    {
+                        xi(1) = normal.next();
+                        xi(2) = normal.next();
+                    }
+                }
+                else
+                {
+                    xi = -xi;
+                }
+                p[m] = diffuse(p[m], D, h, n, planar, xi);
             }
         }
         t = tk;

@@ -48,8 +48,15 @@ Description
     evaluations). Box-Muller on std::mt19937_64 (both deterministic
     across platforms).
 
-    Each initial orientation p0_i (weight w_i) is carried by `replicas`
-    members of weight w_i/replicas; with D_r = 0 they stay equal.
+    Antithetic pairs (Options::antithetic, default): each initial
+    orientation p0_i (weight w_i) is carried by `replicas` pairs of members
+    (weight w_i/(2 replicas)), the second of a pair driven by -xi where the
+    first has xi. The ensemble mean is then an even function of
+    sqrt(2 D_r h) xi, i.e. of C_I itself: smooth at C_I = 0 too (a single
+    member's first-order term is ~ sqrt(C_I) xi, and its mean over a
+    finite ensemble, O(sqrt(C_I/M)), would give S(C_I) an infinite slope
+    at 0). Without pairs, `replicas` single members. With D_r = 0 the
+    members of an orientation stay equal.
 
 Usage
     std::vector<Vector3> p0 = ...;          // measured fibers' directions
@@ -87,8 +94,14 @@ struct Options
     //- Plane normal (non-zero: the planar, 2-D, form)
     Vector3 planeNormal = Vector3::Zero();
 
-    //- Members per initial orientation
+    //- Members per initial orientation (antithetic: pairs of members)
     int replicas = 1;
+
+    //- Antithetic pairs: the second member of a pair takes -xi where the
+    //  first takes xi, so that A(C_I) is even in sqrt(C_I), i.e. smooth
+    //  in C_I also at C_I = 0 (without pairs the ensemble mean has a term
+    //  ~ sqrt(C_I)/sqrt(M), whose slope is infinite at 0)
+    bool antithetic = true;
 
     //- Largest step h [s]; each interval between output times is split
     //  into equal steps no larger than this

@@ -222,6 +222,7 @@ TEST(ClosureFree, DiffusionDecay)
     o.lambda = 0;
     o.maxStep = 0.01;
     o.replicas = M;
+    o.antithetic = false;      // M independent members
     o.seed = 7;
     const double sigma = 0.5/std::sqrt(double(M));
     Matrix3 P = Matrix3::Identity();
@@ -298,6 +299,7 @@ TEST(ClosureFree, ClosureBiasInShear)
             o.maxStep = 0.05;
             o.planeNormal = n;
             o.seed = 3;
+            o.antithetic = false;   // M independent members
             const std::vector<Matrix3> Ae = BO::integrate
             (
                 randomDirections(M, planar, 11), std::vector<double>(M, 1.0),
@@ -331,8 +333,8 @@ TEST(ClosureFree, RecoversCI)
     // Data: N = 100 fibers from isotropic orientations, each one member of
     // an ensemble with C_I = 0.005 (data seed j = 1..K): the "measured"
     // A_k, 20 samples on (0, 10], shear gdot 1, rp 10, 3-D and planar.
-    // The model: the same 100 initial orientations, 4 replicas each, seed
-    // 1000 (common random numbers: S(C_I) smooth). The data's own
+    // The model: the same 100 initial orientations, 2 antithetic pairs
+    // each, seed 1000 (common random numbers: S(C_I) smooth). The data's own
     // diffusion noise makes each fit scatter; its size is measured over the
     // K = 8 data seeds (sample std sd). The fit is unbiased to first order
     // (data and model have the same law at 0.005), so the mean of the K
@@ -353,7 +355,7 @@ TEST(ClosureFree, RecoversCI)
         om.maxStep = 0.05;
         om.planeNormal = n;
         om.seed = 1000;
-        om.replicas = 4;
+        om.replicas = 2;
         const OrientationModel m = BO::model(p0, w, shear(1.0), 0, t, om);
         std::vector<double> fits;
         int nEval = 0;
@@ -361,6 +363,7 @@ TEST(ClosureFree, RecoversCI)
         {
             BO::Options od = om;
             od.replicas = 1;
+            od.antithetic = false;  // one member per fiber
             od.seed = j;
             const std::vector<Matrix3> data =
                 BO::model(p0, w, shear(1.0), 0, t, od)(0.005);
@@ -389,4 +392,38 @@ TEST(ClosureFree, RecoversCI)
         }
         EXPECT_LT(sd, 0.5*0.005);
     }
+}
+
+
+TEST(ClosureFree, SmoothAtZero)
+{
+    // With antithetic pairs A(C_I) is even in sqrt(C_I): A = A(0) + b C_I
+    // + O(C_I^2), so the one-sided slope at 0 with steps h and h/10 agrees
+    // to O(h |A''|/|b|); without pairs the mean of a finite ensemble has a
+    // term ~ sqrt(C_I/M) and the slope grows as h^(-1/2) (a factor
+    // sqrt(10) = 3.16 between the two steps). The Taylor range is short:
+    // Jeffery's rotation near the flow direction amplifies an angle
+    // perturbation, and a finite ensemble's A(C_I) bends on a scale
+    // C_I ~ 1e-5 (measured: 2.6 % between the steps 1e-6 and 1e-7, so
+    // |A''|/|b| ~ 3e4); at h = 1e-7 the O(h |A''|/|b|) difference is
+    // ~ 3e-3, the round-off of the differences ~ 1e-10. Asserted: within
+    // 1 % with pairs, more than a factor 2 apart without.
+    const std::vector<double> t = sampleTimes(1.0, 10);
+    const std::vector<Vector3> p0 = randomDirections(50, true, 9);
+    const std::vector<double> w(50, 1.0);
+    BO::Options o;
+    o.lambda = shapeFactor(10.0);
+    o.maxStep = 0.05;
+    o.planeNormal = ez;
+    o.replicas = 2;
+    const double h = 1e-7;
+    const OrientationModel pairs = BO::model(p0, w, shear(1.0), 0, t, o);
+    const double s1 = sensitivity(pairs, 0, h), s2 = sensitivity(pairs, 0, h/10);
+    o.antithetic = false;
+    const OrientationModel single = BO::model(p0, w, shear(1.0), 0, t, o);
+    const double u1 = sensitivity(single, 0, h), u2 = sensitivity(single, 0, h/10);
+    std::printf("slope at C_I = 0, steps %g and %g: antithetic %.4f %.4f, "
+        "single %.4f %.4f\n", h, h/10, s1, s2, u1, u2);
+    EXPECT_NEAR(s2/s1, 1.0, 0.01);
+    EXPECT_GT(u2/u1, 2.0);
 }

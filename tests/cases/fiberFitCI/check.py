@@ -1,0 +1,81 @@
+#!/usr/bin/python3
+"""Checks the fiberFitCI case test (run.sh): the closure-free fit on a
+dilute cloud of rigid fibers in simple shear returns C_I at the noise floor.
+
+The noise floor, derived. With the closure-free option the model at
+C_I = 0 is the RK4 Jeffery rotation of the very orientations measured at
+t0, with the beadChain rule re = sqrt((N_b^2 + 1)/2), whose Jeffery period
+is the bead chain's exactly (docs/model.md "Jeffery orbits"). There is no
+sampling error: what is left is how the fibers' own rotation departs from
+it,
+- AB2 at gdot dt = 0.01: phase error (5/12)(gdot dt)^2 = 4.2e-5 of the
+  angle turned (< pi in 20 s, 0.44 of the period): 1.3e-4 rad; its start
+  (one Euler step) (gdot dt)^2/2 = 5e-5 rad;
+- the stiff hinges (E/(eta gdot) = 1e9): bends < 1e-5 rad;
+so |d theta| <= 2e-4 rad, and as |d(p_i p_j)/d theta| <= 1 each component
+of A departs by eps <= 2e-4 (written with 15 digits). Over n samples and
+the 4 in-plane components, ||A_fib - A_model(0)|| <= eps sqrt(4 n), and by
+Cauchy-Schwarz the linearised fit can take at most
+    C_I <= ciFloor = sqrt(S(0))/||s(0)|| <= eps sqrt(4 n)/||s(0)||
+from it (s = dA/dC_I at 0, from the utility). Asserted: the measured
+ciFloor is below that a priori floor; C_I <= ciFloor (1 + 0.05) + 1e-8 (the
+Cauchy-Schwarz bound of the linearised fit, 5 % for its second-order terms
+over [0, ciFloor], the golden-section tolerance); the floor far below the
+dissertation's lowest C_I (0.003, Table 7): C_I < 0.003/10.
+Also: all 19 fibers near the pathline at the 21 written times; the
+pathline at its seed (u = 0 on y = 0); A_zz = 0 (planar); the PNG.
+The hybrid closure's C_I on the same data is printed (the closure's own
+error, with no interaction to fit)."""
+import csv
+import math
+import os
+import sys
+
+run = sys.argv[1]
+failures = []
+
+
+def rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+free = rows(f"{run}/fitClosureFree/summary.csv")[0]
+hyb = rows(f"{run}/fitHybrid/summary.csv")[0]
+path = rows(f"{run}/fitClosureFree/cloud.csv")
+
+n = int(free["nSamples"]) - 1
+CI, floor, s0 = float(free["CI"]), float(free["ciFloor"]), float(free["s0"])
+eps = 2e-4
+apriori = eps*math.sqrt(4*n)/s0
+print(f"closureFree: C_I = {CI:.3e}, ciFloor = {floor:.3e} (S0 = {float(free['S0']):.3e}, "
+      f"||s(0)|| = {s0:.3f}), a priori floor {apriori:.3e}; lambda {float(free['lambda']):.6f}, "
+      f"re {float(free['aspectRatio']):.4f}")
+print(f"hybrid closure on the same data: C_I = {float(hyb['CI']):.3e}, ciFloor = "
+      f"{float(hyb['ciFloor']):.3e}, S = {float(hyb['residual']):.3e}")
+
+if free["status"] != "fitted" or free["planar"] != "true":
+    failures.append(f"closureFree: status {free['status']}, planar {free['planar']}")
+if n + 1 != 21 or int(free["minFibers"]) != 19 or int(free["maxFibers"]) != 19:
+    failures.append(f"{n + 1} samples, {free['minFibers']}..{free['maxFibers']} fibers: expected 21, 19")
+if abs(float(free["aspectRatio"]) - math.sqrt(101/2)) > 1e-12:
+    failures.append(f"effective aspect ratio {free['aspectRatio']}, beadChain rule sqrt(101/2)")
+if not floor <= apriori:
+    failures.append(f"ciFloor {floor:.3e} above the a priori noise floor {apriori:.3e}")
+if not CI <= floor*1.05 + 1e-8:
+    failures.append(f"C_I {CI:.3e} above the Cauchy-Schwarz bound {floor:.3e}")
+if not CI < 3e-4:
+    failures.append(f"C_I {CI:.3e} not below 0.003/10")
+x0 = [float(path[0][c]) for c in "xyz"]
+for r in path:
+    if max(abs(float(r[c]) - a) for c, a in zip("xyz", x0)) > 1e-12:
+        failures.append(f"pathline moved to {[r[c] for c in 'xyz']} at t = {r['t']}")
+        break
+    if float(r["fiberAzz"]) != 0 or float(r["ftAzz"]) != 0:
+        failures.append(f"A_zz not 0 at t = {r['t']}")
+        break
+if not os.path.getsize(f"{run}/fitClosureFree/cloud.png") > 1000:
+    failures.append("no cloud.png")
+for f in failures:
+    print("FAILED:", f)
+sys.exit(1 if failures else 0)

@@ -1,0 +1,48 @@
+#!/bin/bash
+# fiberFitCI on a dilute, non-interacting cloud of rigid fibers in simple
+# shear (issue 10, section 4): 19 rigid bead-chain fibers (rp 10, planar
+# mode, flowProvider analytic simpleShear, no contact model), centred on
+# the streamline y = 0 where u = 0, in-plane orientations spread over
+# [0, pi); fiberFoam for 20 s (gdot dt = 0.01, written every 1 s); then
+# fiberFitCI with the closure-free option on a control volume holding all
+# of them (and with the hybrid closure, reported). check.py derives the
+# noise floor (AB2's phase error of the fibers' Jeffery rotation mapped
+# through dA/dC_I) and checks that C_I lies at it; also that a bad closure
+# keyword stops with a FatalIOError naming the dictionary and keyword.
+# The synthetic recovery of C_I = 0.005 is in the core's unit tests
+# (tests/unit/orientation: the 3-D and planar closures, the closure-free
+# ensemble): a cloud whose A(t) is a given Folgar-Tucker solution cannot be
+# written without a solver run.
+. "$(dirname "$0")/../caseFunctions.sh" "$1"
+
+requireTools blockMesh foamDictionary fiberSeed fiberFoam fiberFitCI
+freshCase "$testDir/case"
+"$PYTHON" "$testDir/makeCloud.py" > constant/fibers.csv || fail "makeCloud.py"
+runStep blockMesh
+runStep fiberSeed
+runStep fiberFoam
+grep -q "planar mode" log.fiberFoam || fail "fiberFoam did not run in the planar mode"
+
+runStep -s closureFree fiberFitCI
+cp -r postProcessing/fiberFitCI fitClosureFree
+foamDictionary -entry closure -set hybrid system/fiberFitCIDict >/dev/null \
+    || fail "could not set closure hybrid"
+foamDictionary -entry plots -set false system/fiberFitCIDict >/dev/null \
+    || fail "could not set plots false"
+runStep -s hybrid fiberFitCI
+cp -r postProcessing/fiberFitCI fitHybrid
+
+# Bad input: FatalIOError naming the dictionary and the keyword
+foamDictionary -entry closure -set cubic system/fiberFitCIDict >/dev/null \
+    || fail "could not set closure cubic"
+if fiberFitCI > log.fiberFitCI.bad 2>&1
+then
+    fail "fiberFitCI accepted closure cubic"
+fi
+grep -q "FOAM FATAL IO ERROR" log.fiberFitCI.bad \
+    && grep -q "Keyword closure cubic" log.fiberFitCI.bad \
+    && grep -q "fiberFitCIDict" log.fiberFitCI.bad \
+    || { cat log.fiberFitCI.bad 1>&2; fail "closure cubic: no FatalIOError naming fiberFitCIDict and the keyword"; }
+
+"$PYTHON" "$testDir/check.py" "$runDir" || fail "check.py"
+echo "fiberFitCI: passed"
