@@ -51,16 +51,20 @@ Description
        re = 1.24 rp/sqrt(ln rp); lambda = (re^2 - 1)/(re^2 + 1) averaged
        over the fibers at t0 weighted by length);
     6. the least-squares fit of C_I in [0, CImax] on A_k
-       (FolgarTucker::fitCI), and the noise floor
-       ciFloor = sqrt(S(0))/||s(0)||: by Cauchy-Schwarz the largest C_I the
-       linearised fit could take from the data's departure from the C_I = 0
-       model (s = dA/dC_I at 0).
+       (FolgarTucker::fitCI), and the noise floor ciFloor
+       (FolgarTucker::noiseFloor): the smallest C_I at which the model
+       departs from its C_I = 0 solution by 2 sqrt(S(0)); a fitted C_I
+       below it cannot be told from the data's departure from the C_I = 0
+       model (S(0)), whatever its cause (sampling, the fibers' rotation law
+       against Jeffery's, the closure).
 
     Output in postProcessing/fiberFitCI/:
     - <name>.csv: per written time t_k, the pathline point, the fiber count,
       the fibers' A_ij and the fitted Folgar-Tucker A_ij;
-    - summary.csv: per control volume C_I, S(C_I), S(0), ||s(0)||, ciFloor,
-      the closure, lambda and the effective aspect ratio, t0, t1, the
+    - summary.csv: per control volume C_I, S(C_I), S(0), the slope
+      ||s(0)|| = ||dA/dC_I|| at 0, ciFloor,
+      the closure, lambda and the effective aspect ratio, the strain
+      int gdot dt along the sampled pathline, t0, t1, the
       sample count and the fewest/most fibers;
     - with plots true: <name>.png, A_ij along the pathline (fibers against
       Folgar-Tucker), drawn by plotFitCI.py (/usr/bin/python3) next to
@@ -185,6 +189,8 @@ struct fitOutput
     scalar S0 = 0;
     scalar s0 = 0;
     scalar ciFloor = 0;
+    //- Accumulated strain int gdot dt along the pathline's samples
+    scalar strain = 0;
 };
 
 
@@ -629,6 +635,15 @@ fitOutput fitVolume
     pl.L.push_back(flow.gradU(toEigen(seed), clouds[k0].t));
 
     const std::vector<label> idx0 = fibersNear(clouds[k0].fibers, seed, cv.radius);
+    if (label(idx0.size()) < s.minFibers)
+    {
+        out.reason =
+            "at t0 = " + Foam::name(clouds[k0].t) + " only "
+          + Foam::name(label(idx0.size())) + " fiber centres lie within"
+            " radius of the pathline's start (minFibers "
+          + Foam::name(s.minFibers) + ")";
+        return out;
+    }
     out.t.push_back(clouds[k0].t);
     out.x.push_back(seed);
     out.n.push_back(idx0.size());
@@ -662,7 +677,7 @@ fitOutput fitVolume
         out.n.push_back(idx.size());
         out.Afib.push_back(orientationOf(clouds[k].fibers, idx));
     }
-    if (out.t.size() < 2 || idx0.empty())
+    if (out.t.size() < 2)
     {
         out.reason = "fewer than two samples along the pathline";
         return out;
@@ -680,6 +695,14 @@ fitOutput fitVolume
     }
     out.lambda = lw/wl;
     out.re = rw/wl;
+    for (std::size_t j = 1; j < pl.t.size() && pl.t[j] <= out.t.back(); ++j)
+    {
+        out.strain += 0.5*(pl.t[j] - pl.t[j - 1])
+           *(
+                BO::shearRate(pl.L[j - 1], s.planeNormal)
+              + BO::shearRate(pl.L[j], s.planeNormal)
+            );
+    }
 
     const std::vector<double> times(out.t.begin() + 1, out.t.end());
     const std::vector<Matrix3> data(out.Afib.begin() + 1, out.Afib.end());
@@ -691,7 +714,7 @@ fitOutput fitVolume
     out.fit = FT::fitCI(data, model, s.CImax, relTol, 10);
     out.S0 = FT::squaredResidual(model(0), data);
     out.s0 = FT::sensitivity(model, 0, 1e-5*s.CImax);
-    out.ciFloor = out.s0 > 0 ? std::sqrt(out.S0)/out.s0 : 0;
+    out.ciFloor = FT::noiseFloor(model, out.S0, s.CImax);
     out.Aft.push_back(out.Afib[0]);
     const std::vector<Matrix3> best = model(out.fit.CI);
     out.Aft.insert(out.Aft.end(), best.begin(), best.end());
@@ -742,10 +765,12 @@ void writeSummary
 {
     OFstream os(dir/"summary.csv");
     os.precision(fullPrecision);
-    os  << "# fiberFitCI: C_I per control volume; ciFloor = sqrt(S0)/s0"
-        << " (S0 = S(C_I = 0), s0 = ||dA/dC_I|| at 0)" << nl
+    os  << "# fiberFitCI: C_I per control volume; S0 = S(C_I = 0), s0 ="
+        << " ||dA/dC_I|| at 0, ciFloor: the smallest C_I with"
+        << " ||A(C_I) - A(0)|| = 2 sqrt(S0)" << nl
         << "name,closure,planar,CI,residual,S0,s0,ciFloor,lambda,"
-        << "aspectRatio,t0,t1,nSamples,minFibers,maxFibers,status" << nl;
+        << "aspectRatio,strain,t0,t1,nSamples,minFibers,maxFibers,status"
+        << nl;
     for (const fitOutput& o : outs)
     {
         label nMin = labelMax, nMax = 0;
@@ -762,7 +787,7 @@ void writeSummary
             << (s.planeNormal.squaredNorm() > 0 ? "true" : "false") << ','
             << o.fit.CI << ',' << o.fit.residual << ',' << o.S0 << ','
             << o.s0 << ',' << o.ciFloor << ',' << o.lambda << ',' << o.re
-            << ',' << (o.t.empty() ? 0 : o.t.front()) << ','
+            << ',' << o.strain << ',' << (o.t.empty() ? 0 : o.t.front()) << ','
             << (o.t.empty() ? 0 : o.t.back()) << ',' << o.t.size() << ','
             << nMin << ',' << nMax << ','
             << (o.ok ? word("fitted") : word("skipped")) << nl;
@@ -977,7 +1002,7 @@ int main(int argc, char *argv[])
             << " to " << *std::max_element(o.n.begin(), o.n.end())
             << " fibers near it" << nl
             << "    effective aspect ratio " << o.re << ", lambda " << o.lambda
-            << nl
+            << ", strain int gdot dt = " << o.strain << nl
             << "    C_I = " << o.fit.CI << " (S = " << o.fit.residual
             << ", S(0) = " << o.S0 << ", ||s(0)|| = " << o.s0
             << ", ciFloor = " << o.ciFloor << ", " << o.fit.nEvaluations

@@ -364,5 +364,51 @@ double sensitivity(const OrientationModel& model, double CI, double h)
     return std::sqrt(squaredResidual(Ap, Am))/(hi - lo);
 }
 
+double noiseFloor
+(
+    const OrientationModel& model,
+    double S0,
+    double CImax,
+    int nScan,
+    double relTol
+)
+{
+    const std::vector<Matrix3> A0 = model(0.0);
+    const double target = 2.0*std::sqrt(std::max(S0, 0.0));
+    auto departure = [&](double CI)
+    {
+        return std::sqrt(squaredResidual(model(CI), A0));
+    };
+    const double h = CImax/std::max(nScan, 1);
+    double a = 0;
+    double b = -1;
+    for (int i = 1; i <= nScan; ++i)
+    {
+        if (departure(i*h) >= target)
+        {
+            a = (i - 1)*h;
+            b = i*h;
+            break;
+        }
+    }
+    if (b < 0)
+    {
+        return CImax;
+    }
+    while (b - a > relTol*CImax)
+    {
+        const double c = 0.5*(a + b);
+        if (departure(c) >= target)
+        {
+            b = c;
+        }
+        else
+        {
+            a = c;
+        }
+    }
+    return b;
+}
+
 } // End namespace FolgarTucker
 } // End namespace fiberCore

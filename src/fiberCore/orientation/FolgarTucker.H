@@ -223,6 +223,22 @@ FitResult fitCI
 //  fit moves C_I by <s, N>/||s||^2 <= ||N||/||s|| for data errors N
 double sensitivity(const OrientationModel& model, double CI, double h);
 
+//- Noise floor of a fit: the smallest C_I in [0, CImax] at which the
+//  model departs from its C_I = 0 solution by 2 sqrt(S0),
+//  ||A(C_I) - A(0)|| = 2 sqrt(S0), S0 = S(0) of the data (CImax if it
+//  never does). Any C_I the fit prefers to 0 (S(C_I) <= S0) has, by the
+//  triangle inequality, ||A(C_I) - A(0)|| <= sqrt(S(C_I)) + sqrt(S0) <=
+//  2 sqrt(S0): where ||A(C) - A(0)|| grows with C it lies below the
+//  floor. Scan of nScan + 1 points, then bisection to relTol CImax
+double noiseFloor
+(
+    const OrientationModel& model,
+    double S0,
+    double CImax,
+    int nScan = 20,
+    double relTol = 1e-6
+);
+
 } // End namespace FolgarTucker
 } // End namespace fiberCore
 

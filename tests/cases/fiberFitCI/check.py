@@ -13,15 +13,15 @@ it,
   (one Euler step) (gdot dt)^2/2 = 5e-5 rad;
 - the stiff hinges (E/(eta gdot) = 1e9): bends < 1e-5 rad;
 so |d theta| <= 2e-4 rad, and as |d(p_i p_j)/d theta| <= 1 each component
-of A departs by eps <= 2e-4 (written with 15 digits). Over n samples and
-the 4 in-plane components, ||A_fib - A_model(0)|| <= eps sqrt(4 n), and by
-Cauchy-Schwarz the linearised fit can take at most
-    C_I <= ciFloor = sqrt(S(0))/||s(0)|| <= eps sqrt(4 n)/||s(0)||
-from it (s = dA/dC_I at 0, from the utility). Asserted: the measured
-ciFloor is below that a priori floor; C_I <= ciFloor (1 + 0.05) + 1e-8 (the
-Cauchy-Schwarz bound of the linearised fit, 5 % for its second-order terms
-over [0, ciFloor], the golden-section tolerance); the floor far below the
-dissertation's lowest C_I (0.003, Table 7): C_I < 0.003/10.
+of A departs by eps <= 2e-4 (written with 15 digits). Over the n samples
+and the 4 in-plane components, sqrt(S(0)) = ||A_fib - A_model(0)|| <=
+eps sqrt(4 n): asserted (the fibers rotate as the model's Jeffery).
+The utility's ciFloor is the smallest C_I at which the model departs from
+its C_I = 0 solution by 2 sqrt(S(0)); any C_I the fit prefers to 0 lies
+below it (triangle inequality, docs/model.md). Asserted: C_I <= ciFloor
+(+ the golden-section tolerance 1e-4 relative), and ciFloor far below the
+dissertation's lowest C_I (0.003, Table 7): < 0.003/10. This is the noise
+floor, stated: C_I = 0 to within ciFloor.
 Also: all 19 fibers near the pathline at the 21 written times; the
 pathline at its seed (u = 0 on y = 0); A_zz = 0 (planar); the PNG.
 The hybrid closure's C_I on the same data is printed (the closure's own
@@ -45,12 +45,12 @@ hyb = rows(f"{run}/fitHybrid/summary.csv")[0]
 path = rows(f"{run}/fitClosureFree/cloud.csv")
 
 n = int(free["nSamples"]) - 1
-CI, floor, s0 = float(free["CI"]), float(free["ciFloor"]), float(free["s0"])
+CI, floor, S0 = float(free["CI"]), float(free["ciFloor"]), float(free["S0"])
 eps = 2e-4
-apriori = eps*math.sqrt(4*n)/s0
-print(f"closureFree: C_I = {CI:.3e}, ciFloor = {floor:.3e} (S0 = {float(free['S0']):.3e}, "
-      f"||s(0)|| = {s0:.3f}), a priori floor {apriori:.3e}; lambda {float(free['lambda']):.6f}, "
-      f"re {float(free['aspectRatio']):.4f}")
+apriori = eps*math.sqrt(4*n)
+print(f"closureFree: C_I = {CI:.3e}, ciFloor = {floor:.3e}; sqrt(S0) = {math.sqrt(S0):.3e} "
+      f"(a priori bound {apriori:.3e}), ||s(0)|| = {float(free['s0']):.1f}; "
+      f"lambda {float(free['lambda']):.6f}, re {float(free['aspectRatio']):.4f}")
 print(f"hybrid closure on the same data: C_I = {float(hyb['CI']):.3e}, ciFloor = "
       f"{float(hyb['ciFloor']):.3e}, S = {float(hyb['residual']):.3e}")
 
@@ -60,12 +60,12 @@ if n + 1 != 21 or int(free["minFibers"]) != 19 or int(free["maxFibers"]) != 19:
     failures.append(f"{n + 1} samples, {free['minFibers']}..{free['maxFibers']} fibers: expected 21, 19")
 if abs(float(free["aspectRatio"]) - math.sqrt(101/2)) > 1e-12:
     failures.append(f"effective aspect ratio {free['aspectRatio']}, beadChain rule sqrt(101/2)")
-if not floor <= apriori:
-    failures.append(f"ciFloor {floor:.3e} above the a priori noise floor {apriori:.3e}")
-if not CI <= floor*1.05 + 1e-8:
-    failures.append(f"C_I {CI:.3e} above the Cauchy-Schwarz bound {floor:.3e}")
-if not CI < 3e-4:
-    failures.append(f"C_I {CI:.3e} not below 0.003/10")
+if not math.sqrt(S0) <= apriori:
+    failures.append(f"sqrt(S0) {math.sqrt(S0):.3e} above the a priori departure {apriori:.3e}")
+if not CI <= floor*(1 + 1e-4) + 1e-9:
+    failures.append(f"C_I {CI:.3e} above the noise floor {floor:.3e}")
+if not floor < 3e-4:
+    failures.append(f"noise floor {floor:.3e} not below 0.003/10")
 x0 = [float(path[0][c]) for c in "xyz"]
 for r in path:
     if max(abs(float(r[c]) - a) for c, a in zip("xyz", x0)) > 1e-12:
