@@ -308,7 +308,7 @@ writeCsv("breakage.csv", cutRows)
 cols = ["pair", "fibersSeeded", "cuts", "cutsPerFiber", "fibersAfterGate",
         "meanL_before_mm", "meanL_after_mm", "weightedL_before_mm",
         "weightedL_after_mm", "cutsGate", "cutsExpansion", "cutsDecelerating"]
-cols += [k for k in summary[0] if k.startswith("CI_")] if summary else []
+cols += [k for k in summary[0] if k.startswith(("CI_", "ciFloor_"))] if summary else []
 print("\nSummary (summary.csv; lengths from the crossing records):")
 print("  " + " ".join(f"{c:>16}" if i else f"{c:<18}" for i, c in enumerate(cols)))
 for r in summary:

@@ -1,7 +1,8 @@
 #!/bin/bash
 # Issue 10's gate tutorial (tutorials/gateContraction) at a small size: one
 # pair (ramie in Moplen 3307), 8 fibers, 8 ms, the tutorial's own Allrun
-# (flow, seeding, fibers, polylines, plots, the ParaView picture). check.py checks that
+# (flow, seeding, fibers, polylines, the C_I fit, plots, the ParaView
+# picture). check.py checks that
 # simpleFoam with BirdCarreau converged on the gate mesh, that fibers pass
 # the gate (afterGate crossing rows), that no segment is lost or parked
 # beyond a wall and the length is conserved with the outlet's, that the
@@ -17,6 +18,12 @@ freshCase "$_projectDir/tutorials/gateContraction"
     || { tail -30 log.Allrun 1>&2; fail "the tutorial's Allrun failed (log: $runDir/log.Allrun)"; }
 "$PYTHON" "$testDir/check.py" "$runDir" fibers-ramie-moplen3307 \
     || fail "check.py (case: $runDir)"
+# The C_I fit ran (fiberFitCI after fiberPostProcess): a summary row per
+# control volume of the tutorial's fiberFitCIDict (fitted or skipped: 8
+# fibers are too few near the pathlines to fit)
+summary=fibers-ramie-moplen3307/postProcessing/fiberFitCI/summary.csv
+grep -q "^upstream,closureFree,true," "$summary" && grep -q "^gate,closureFree,true," "$summary" \
+    || fail "no fiberFitCI summary rows for upstream and gate in $runDir/$summary"
 # The ParaView picture: written, and not blank (the fibers are black)
 [ -s gateFibers.png ] || fail "no gateFibers.png (log: $runDir/log.renderGate)"
 "$PYTHON" - gateFibers.png <<'PYEOF' || fail "gateFibers.png shows no fibers"
