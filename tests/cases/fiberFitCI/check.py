@@ -23,7 +23,8 @@ below it (triangle inequality, docs/model.md). Asserted: C_I <= ciFloor
 dissertation's lowest C_I (0.003, Table 7): < 0.003/10. This is the noise
 floor, stated: C_I = 0 to within ciFloor.
 Also: all 19 fibers near the pathline at the 21 written times; the
-pathline at its seed (u = 0 on y = 0); A_zz = 0 (planar); the PNG.
+pathline at its seed (u = 0 on y = 0); A_zz = 0 (planar); the PNG; a
+cellZone volume (topoSet) over the same fibers gives the same fit.
 The hybrid closure's C_I on the same data is printed (the closure's own
 error, with no interaction to fit)."""
 import csv
@@ -40,7 +41,8 @@ def rows(path):
         return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
-free = rows(f"{run}/fitClosureFree/summary.csv")[0]
+freeRows = rows(f"{run}/fitClosureFree/summary.csv")
+free = freeRows[0]
 hyb = rows(f"{run}/fitHybrid/summary.csv")[0]
 path = rows(f"{run}/fitClosureFree/cloud.csv")
 
@@ -58,6 +60,9 @@ if free["status"] != "fitted" or free["planar"] != "true":
     failures.append(f"closureFree: status {free['status']}, planar {free['planar']}")
 if n + 1 != 21 or int(free["minFibers"]) != 19 or int(free["maxFibers"]) != 19:
     failures.append(f"{n + 1} samples, {free['minFibers']}..{free['maxFibers']} fibers: expected 21, 19")
+# int gdot dt along the pathline: gdot = 1 for 20 s (trapezoid: exact)
+if abs(float(free["strain"]) - 20) > 1e-9:
+    failures.append(f"strain {free['strain']}, expected gdot t = 20")
 if abs(float(free["aspectRatio"]) - math.sqrt(101/2)) > 1e-12:
     failures.append(f"effective aspect ratio {free['aspectRatio']}, beadChain rule sqrt(101/2)")
 if not math.sqrt(S0) <= apriori:
@@ -74,6 +79,10 @@ for r in path:
     if float(r["fiberAzz"]) != 0 or float(r["ftAzz"]) != 0:
         failures.append(f"A_zz not 0 at t = {r['t']}")
         break
+# the cellZone volume holds the same fibers: the same start, the same fit
+zone = [r for r in freeRows if r["name"] == "zone"]
+if len(zone) != 1 or any(zone[0][k] != free[k] for k in ("CI", "residual", "S0", "ciFloor", "t0", "nSamples")):
+    failures.append(f"the cellZone volume's fit differs from the box's: {zone}")
 if not os.path.getsize(f"{run}/fitClosureFree/cloud.png") > 1000:
     failures.append("no cloud.png")
 for f in failures:

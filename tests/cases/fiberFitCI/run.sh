@@ -15,10 +15,11 @@
 # written without a solver run.
 . "$(dirname "$0")/../caseFunctions.sh" "$1"
 
-requireTools blockMesh foamDictionary fiberSeed fiberFoam fiberFitCI
+requireTools blockMesh topoSet foamDictionary fiberSeed fiberFoam fiberFitCI
 freshCase "$testDir/case"
 "$PYTHON" "$testDir/makeCloud.py" > constant/fibers.csv || fail "makeCloud.py"
 runStep blockMesh
+runStep topoSet
 runStep fiberSeed
 runStep fiberFoam
 grep -q "planar mode" log.fiberFoam || fail "fiberFoam did not run in the planar mode"
