@@ -24,7 +24,9 @@ dissertation's lowest C_I (0.003, Table 7): < 0.003/10. This is the noise
 floor, stated: C_I = 0 to within ciFloor.
 Also: all 19 fibers near the pathline at the 21 written times; the
 pathline at its seed (u = 0 on y = 0); A_zz = 0 (planar); the PNG; a
-cellZone volume (topoSet) over the same fibers gives the same fit.
+cellZone volume (topoSet) over the same fibers gives the same fit. The
+same floor checks in 3-D (threeD/: 9 components, sqrt(S(0)) <= eps
+sqrt(9 n)).
 The hybrid closure's C_I on the same data is printed (the closure's own
 error, with no interaction to fit)."""
 import csv
@@ -85,6 +87,19 @@ if len(zone) != 1 or any(zone[0][k] != free[k] for k in ("CI", "residual", "S0",
     failures.append(f"the cellZone volume's fit differs from the box's: {zone}")
 if not os.path.getsize(f"{run}/fitClosureFree/cloud.png") > 1000:
     failures.append("no cloud.png")
+# 3-D: the same floor argument with the 9 components of A
+d3 = rows(f"{run}/threeD/postProcessing/fiberFitCI/summary.csv")[0]
+n3 = int(d3["nSamples"]) - 1
+CI3, floor3, S03 = float(d3["CI"]), float(d3["ciFloor"]), float(d3["S0"])
+print(f"3-D closureFree: C_I = {CI3:.3e}, ciFloor = {floor3:.3e}; sqrt(S0) = {math.sqrt(S03):.3e} "
+      f"(a priori bound {eps*math.sqrt(9*n3):.3e}), {d3['minFibers']} fibers, planar {d3['planar']}")
+if d3["status"] != "fitted" or d3["planar"] != "false" or n3 + 1 != 21 or int(d3["minFibers"]) != 19:
+    failures.append(f"3-D: status {d3['status']}, planar {d3['planar']}, {n3 + 1} samples, "
+                    f"{d3['minFibers']} fibers")
+if not math.sqrt(S03) <= eps*math.sqrt(9*n3):
+    failures.append(f"3-D: sqrt(S0) {math.sqrt(S03):.3e} above the a priori departure")
+if not CI3 <= floor3*(1 + 1e-4) + 1e-9 or not floor3 < 3e-4:
+    failures.append(f"3-D: C_I {CI3:.3e}, noise floor {floor3:.3e}")
 for f in failures:
     print("FAILED:", f)
 sys.exit(1 if failures else 0)
