@@ -65,7 +65,7 @@ mkdir threeD || fail "mkdir threeD"
 cp -r system constant threeD/ && rm -rf threeD/constant/polyMesh
 (
     cd threeD || exit 1
-    foamDictionary -entry closure -set closureFree system/fiberFitCIDict >/dev/null || exit 1
+    cp "$testDir/case/system/fiberFitCIDict" system/ || exit 1
     foamDictionary -entry plots -set false system/fiberFitCIDict >/dev/null || exit 1
     foamDictionary -entry controlVolumes/zone -remove system/fiberFitCIDict >/dev/null || exit 1
     sed -i -e 's/-0\.05)/-0.1)/g' -e 's/ 0\.05)/ 0.1)/g' -e 's/(40 10 1)/(40 10 2)/' \
