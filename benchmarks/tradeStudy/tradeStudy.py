@@ -24,10 +24,11 @@ import shearScenes  # noqa: E402
 import poiseuilleScene  # noqa: E402
 import contactScene  # noqa: E402
 import subCycleScene  # noqa: E402
+import relaxScene  # noqa: E402
 
 SCENES = {s.name: s for s in (shearScenes.Jeffery(), shearScenes.Ensemble(),
                               poiseuilleScene.Poiseuille(), contactScene.Contact(),
-                              subCycleScene.SubCycle())}
+                              subCycleScene.SubCycle(), relaxScene.Relax())}
 
 FIELDS = ["scene", "knob", "value", "status", "error", "measure",
           "cpu_s_per_unit_strain", "segment_steps_per_cpu_s", "segments", "steps", "message"]
@@ -160,6 +161,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--scenes", default=",".join(SCENES))
     ap.add_argument("--quick", action="store_true", help="fewer deltaT values")
+    ap.add_argument("--append", action="store_true",
+                    help="keep the other scenes' rows of OUT/tradeStudy.csv, replace these")
     ap.add_argument("--replot", metavar="CSV",
                     help="redraw the plots and tables of a written tradeStudy.csv, run nothing")
     ap.add_argument("--out", default=os.path.join(os.environ.get("FIBERFOAM_DIR", "."),
@@ -199,6 +202,10 @@ def main():
             print(f"{name:>10} {knob:>14} {value:>24}: {row['status']:>7}  error "
                   f"{fmt(row['error']):>9}  CPU/strain {fmt(row.get('cpu_s_per_unit_strain')):>9} s"
                   + (f"  ({r['message']})" if not r["ok"] else ""), flush=True)
+    if a.append and os.path.isfile(os.path.join(a.out, "tradeStudy.csv")):
+        names = set(a.scenes.split(","))
+        rows = [r for r in readRows(os.path.join(a.out, "tradeStudy.csv"))
+                if r["scene"] not in names] + rows
     orders = observedOrders(rows)
     for scene, tag, slope, n in orders:
         print(f"observed order: {scene} {tag}: {slope:.2f} ({n} points)")

@@ -53,6 +53,7 @@ Foam::fiberStepGuard::fiberStepGuard
     dtBending_(GREAT),
     dtContact_(GREAT),
     hingeRate_(0),
+    implicitBending_(false),
     dtChecked_(-1),
     nWarnings_(0)
 {
@@ -310,7 +311,8 @@ void Foam::fiberStepGuard::start
         }
     }
 
-    if (implicitBending)
+    implicitBending_ = implicitBending;
+    if (implicitBending || explicitBending)
     {
         hingeStiffness(all, hydro, key, etaMin);
     }
@@ -339,7 +341,7 @@ void Foam::fiberStepGuard::logLimits() const
         Info<< "; overlap bound " << overlapBound_ << " m (contact force "
             << forceBound_ << " N)";
     }
-    if (hingeRate_ > 0)
+    if (hingeRate_ > 0 && implicitBending_)
     {
         Info<< "; implicit bending: fastest hinge rate " << hingeRate_
             << " 1/s, " << hingeRate_/max(gdotRef_, VSMALL)
@@ -393,7 +395,11 @@ void Foam::fiberStepGuard::checkHingeStiffness() const
     // Beyond about 1e10 (measured, docs/tradeStudy.md "Stability map") the
     // round-off of the implicit hinge solve, relative to the drag that sets
     // the fiber's rotation, turns the rotation wrong without any blow-up
-    if (hingeRate_ > hingeRateRatioMax*gdotRef_ && gdotRef_ > 0)
+    if
+    (
+        implicitBending_ && hingeRate_ > hingeRateRatioMax*gdotRef_
+     && gdotRef_ > 0
+    )
     {
         violation
         (
@@ -502,7 +508,7 @@ void Foam::fiberStepGuard::checkFiber
                 );
                 return;
             }
-            if (slip > bound)
+            if (slip > bound && slip > bound + elasticSpeed(all, f, L))
             {
                 violation
                 (
@@ -511,7 +517,8 @@ void Foam::fiberStepGuard::checkFiber
                   + " by " + Foam::name(dt) + " s: speed relative to the"
                   + " flow |v - u| = " + Foam::name(slip) + " m/s beyond "
                   + Foam::name(velocityFactor_) + " (U_ref + gdot_ref L) = "
-                  + Foam::name(bound) + " m/s at "
+                  + Foam::name(bound) + " m/s plus the elastic recoil "
+                  + Foam::name(elasticSpeed(all, f, L)) + " m/s at "
                   + Foam::name(vector(all.x[h0 + i].x(), all.x[h0 + i].y(),
                         all.x[h0 + i].z()))
                   + ": deltaT too large for the stiffness (bending,"
@@ -545,6 +552,26 @@ void Foam::fiberStepGuard::checkFiber
             return;
         }
     }
+}
+
+
+Foam::scalar Foam::fiberStepGuard::elasticSpeed
+(
+    const fiberCore::FiberSet& all,
+    const int f,
+    const scalar L
+) const
+{
+    // A bent fiber relaxes through its modes at rates up to the stiffest
+    // fiber's fastest, hinge displacements below theta_max L: speeds up to
+    // k lambda_max theta_max L, whatever the flow (a fiber seeded bent in
+    // still fluid). Only computed when the flow's bound is exceeded
+    scalar theta = 0;
+    for (int j = 1; j < all.nSegments(f); ++j)
+    {
+        theta = max(theta, all.hingeAngle(f, j));
+    }
+    return velocityFactor_*hingeRate_*theta*L;
 }
 
 

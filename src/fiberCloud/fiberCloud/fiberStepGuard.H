@@ -128,10 +128,11 @@ class fiberStepGuard
         string bendingWhy_;
         string contactWhy_;
 
-        //- Implicit bending: the fastest hinge relaxation rate [1/s] of the
-        //  stiffest fiber (0: none) and which fiber
+        //- Bending on: the fastest hinge relaxation rate [1/s] of the
+        //  stiffest fiber (0: none) and which fiber; implicit or explicit
         scalar hingeRate_;
         string hingeWhy_;
+        bool implicitBending_;
 
         //- The deltaT last checked against them
         scalar dtChecked_;
@@ -253,6 +254,14 @@ public:
             const scalar t,
             const scalar dt
         );
+
+        //- The allowance for elastic recoil of fiber f [m/s]
+        scalar elasticSpeed
+        (
+            const fiberCore::FiberSet& all,
+            const int f,
+            const scalar L
+        ) const;
 
         //- Check deltaT against the limits (again when it changed)
         void checkTimeStep(const scalar dt);
