@@ -25,10 +25,11 @@ import poiseuilleScene  # noqa: E402
 import contactScene  # noqa: E402
 import subCycleScene  # noqa: E402
 import relaxScene  # noqa: E402
+import gateScene  # noqa: E402
 
 SCENES = {s.name: s for s in (shearScenes.Jeffery(), shearScenes.Ensemble(),
                               poiseuilleScene.Poiseuille(), contactScene.Contact(),
-                              subCycleScene.SubCycle(), relaxScene.Relax())}
+                              subCycleScene.SubCycle(), relaxScene.Relax(), gateScene.Gate())}
 
 FIELDS = ["scene", "knob", "value", "status", "error", "measure",
           "cpu_s_per_unit_strain", "segment_steps_per_cpu_s", "segments", "steps", "message"]

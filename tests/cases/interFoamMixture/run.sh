@@ -59,6 +59,13 @@ dir=fibers
     printf '2,%s,0.7,0\n' 1.2 1.3 1.4 1.5 >> constant/fibers.csv
     foamDictionary -entry flowProvider/frozenCoeffs/case -set '"../twoPhase"' \
         constant/fiberCloudProperties >/dev/null || fail "case"
+    # E 1e9 (the template's 1e12 is rigid in water): in the air (eta 1.5e-5
+    # Pa s) the 3-segment fiber's hinges would relax 2.7e12 times faster
+    # than the shear, beyond the guard's 1e10 (docs/model.md "Summary for a
+    # start-up check"); at 1e9 it is 2.7e9, and still rigid (largest
+    # hinge angle 5e-12 rad)
+    foamDictionary -entry material/E -set 1e9 constant/fiberCloudProperties \
+        >/dev/null || fail "material/E"
     foamDictionary -entry endTime -set 1 system/controlDict >/dev/null || fail "endTime"
     foamDictionary -entry writeInterval -set 0.5 system/controlDict >/dev/null || fail "writeInterval"
     runStep fiberSeed
