@@ -23,6 +23,7 @@
 #include "frictionModel.H"
 #include "wallModel.H"
 #include "breakageModel.H"
+#include "freeSurfaceModel.H"
 #include "integrate/FiberStepper.H"
 #include "coreVectors.H"
 
@@ -131,7 +132,7 @@ void Foam::fiberCloud::warnUnknownKeywords(const dictionary& dict) const
             "material", "hydrodynamics", "flowProvider", "integrator",
             "bending", "contact", "friction", "wall", "breakage",
             "logInterval", "orientationInterval", "eulerianFields",
-            "profile", "guard", "outletPatches", "crossings"
+            "profile", "guard", "outletPatches", "crossings", "freeSurface"
         }
     );
     warnUnknown(dict.subDict("material"), {"rho", "E", "sigmaU"});
@@ -175,6 +176,11 @@ void Foam::fiberCloud::warnUnknownKeywords(const dictionary& dict) const
     concern("friction", coeffsNames(frictionModel::dictionaryConstructorTablePtr_));
     concern("wall", coeffsNames(wallModel::dictionaryConstructorTablePtr_));
     concern("breakage", coeffsNames(breakageModel::dictionaryConstructorTablePtr_));
+    concern
+    (
+        "freeSurface",
+        coeffsNames(freeSurfaceModel::dictionaryConstructorTablePtr_)
+    );
 }
 
 
@@ -219,6 +225,8 @@ void Foam::fiberCloud::readProperties()
     friction_ = frictionModel::New(dict);
     wall_ = wallModel::New(dict, mesh_);
     breakage_ = breakageModel::New(dict);
+    freeSurface_ = freeSurfaceModel::New(dict);
+    freeSurface_->start(dict, flowProvider_());
     if (!contact_->active() && (friction_->active() || wall_->active()))
     {
         FatalIOErrorInFunction(dict)
@@ -461,6 +469,19 @@ void Foam::fiberCloud::step(const scalar t0, const scalar dt)
             stopOnFailure(f, st, t0, dt);
         }
         guard_->checkFiber(all, f, *stepper_, t0, dt);
+        if (freeSurface_->active())
+        {
+            // The free surface at the fiber's time, after its step
+            const scalar moved = freeSurface_->constrain
+            (
+                all, f, map_->cells(f), *flowProvider_, t0 + dt
+            );
+            if (moved > 0)
+            {
+                ++nProjected_;
+                maxProjection_ = max(maxProjection_, moved);
+            }
+        }
     }
     if (profile_.on())
     {
@@ -676,6 +697,62 @@ void Foam::fiberCloud::reportGasPhase() const
 }
 
 
+void Foam::fiberCloud::checkFreeSurface() const
+{
+    if (!freeSurface_->active())
+    {
+        return;
+    }
+    const scalar t = state_.time();
+    const scalar tol = 1e-9;        // roundoff of the tracked centres
+    scalar aMin = GREAT;
+    point worstAt(Zero);
+    label worstId = -1;
+    label nSeg = 0;
+    label nBad = 0;
+    for (const fiberSegment& s : *this)
+    {
+        if (s.status() >= statusOutlet)
+        {
+            continue;
+        }
+        vector g;
+        const scalar a =
+            flowProvider_->matrixFractionAt(s.position(), s.cell(), t, g);
+        ++nSeg;
+        if (a < aMin)
+        {
+            aMin = a;
+            worstAt = s.position();
+            worstId = s.fiberId();
+        }
+        nBad += (a < freeSurfaceModel::alphaFree - tol);
+    }
+    reduce(nSeg, sumOp<label>());
+    reduce(nBad, sumOp<label>());
+    reduce(aMin, minOp<scalar>());
+    const word alpha1(flowProvider_->matrixFractionName());
+    if (nBad)
+    {
+        FatalErrorInFunction
+            << "Cloud " << name() << ", time " << mesh_.time().timeName()
+            << ": " << nBad << " segment centres at " << alpha1 << " < 0.5"
+            << " with the free-surface rule on (lowest " << aMin
+            << ", fiber " << worstId << " at " << worstAt << "): the rule"
+            << " failed (docs/model.md \"Fibers at a free surface\")"
+            << exit(FatalError);
+    }
+    Info<< "fiberCloud " << name() << ", time " << mesh_.time().timeName()
+        << ": free surface " << alpha1 << " = 0.5: " << nSeg
+        << " segment centres, lowest " << alpha1 << " "
+        << (nSeg ? aMin : scalar(1)) << "; " << nProjected_
+        << " fiber steps projected back since the last write (largest "
+        << maxProjection_ << " m)" << endl;
+    nProjected_ = 0;
+    maxProjection_ = 0;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::fiberCloud::fiberCloud
@@ -706,7 +783,9 @@ Foam::fiberCloud::fiberCloud
     lengthOut_(0),
     nFibersNow_(0),
     nSegmentsNow_(0),
-    gasWarned_(false)
+    gasWarned_(false),
+    nProjected_(0),
+    maxProjection_(0)
 {
     if (readFields)
     {
@@ -865,6 +944,7 @@ void Foam::fiberCloud::writeFields() const
         (
             *this, map_->shifts(), map_->planar(), lengthStart_, lengthOut_
         );
+        checkFreeSurface();
         reportGasPhase();
     }
     Cloud<fiberSegment>::writeFields();

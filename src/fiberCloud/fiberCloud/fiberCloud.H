@@ -79,6 +79,7 @@ Usage
         model       criticalAngle;
         criticalAngleCoeffs { breakagePeriod 1; }
     }
+    freeSurface { model alphaProjection; }  // optional, two phases only
     logInterval         100;    // progress line every 100 steps
     orientationInterval 10;     // postProcessing/<cloudName>/<startTime>/orientations.dat
     eulerianFields (fiberA fiberVolumeFraction);    // at write times
@@ -98,6 +99,7 @@ Usage
         friction      | frictionModel (none coulomb)         | no       | none
         wall          | wallModel (none wallPlanes wallPatches) | no    | none
         breakage      | breakageModel (none criticalAngle)   | no       | none
+        freeSurface   | freeSurfaceModel (none alphaProjection) | no    | none
         logInterval   | steps between progress lines         | no       | 100
         orientationInterval | steps between orientation records (0: off) | no | 0
         eulerianFields | fields written at write times (fiberEulerianFields) | no | ()
@@ -156,6 +158,7 @@ class contactModel;
 class frictionModel;
 class wallModel;
 class breakageModel;
+class freeSurfaceModel;
 class fiberChainMap;
 class fiberContactManager;
 class fiberProgressLog;
@@ -193,6 +196,7 @@ class fiberCloud
         autoPtr<frictionModel> friction_;
         autoPtr<wallModel> wall_;
         autoPtr<breakageModel> breakage_;
+        autoPtr<freeSurfaceModel> freeSurface_;
 
         //- The core stepper
         std::unique_ptr<fiberCore::FiberStepper> stepper_;
@@ -231,6 +235,11 @@ class fiberCloud
 
         //- Segments in the gas phase were warned about (reportGasPhase)
         mutable bool gasWarned_;
+
+        //- Free-surface rule: fibers projected back into the matrix since
+        //  the last write and the largest displacement [m]
+        mutable label nProjected_;
+        mutable scalar maxProjection_;
 
 
     // Private Member Functions
@@ -287,6 +296,12 @@ class fiberCloud
         //  there are any a warning, after that a count in the log
         //  (docs/model.md "Fibers in the gas phase")
         void reportGasPhase() const;
+
+        //- At a write time, free-surface rule active: every segment centre
+        //  still in the flow has alpha1 >= 0.5 (interpolated at the
+        //  cloud's time), else stop; log the lowest and the projections
+        //  since the last write (docs/model.md "Fibers at a free surface")
+        void checkFreeSurface() const;
 
 
 public:

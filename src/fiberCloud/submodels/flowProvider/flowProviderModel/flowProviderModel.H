@@ -178,6 +178,27 @@ public:
         {
             return 1;
         }
+
+        //- alpha1 of the matrix phase at point x at fiber time t,
+        //  interpolated as the flow is (the provider's interpolation model:
+        //  cellPoint, or the cell value and gradient of
+        //  cellCentreGradient; linear in time between the provider's time
+        //  levels), and its cell gradient gradAlpha (the same blend);
+        //  celli: the cell of the fiber case's mesh the point location
+        //  starts from (-1: none). For the free-surface rule (docs/model.md
+        //  "Fibers at a free surface"). Single phase (the default), or a
+        //  point outside the flow mesh: 1 and a zero gradient
+        virtual scalar matrixFractionAt
+        (
+            const point& x,
+            const label celli,
+            const scalar t,
+            vector& gradAlpha
+        ) const
+        {
+            gradAlpha = Zero;
+            return 1;
+        }
 };
 
 

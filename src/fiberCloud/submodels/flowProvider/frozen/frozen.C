@@ -205,4 +205,32 @@ Foam::scalar Foam::flowProviderModels::frozen::matrixFraction
 }
 
 
+Foam::scalar Foam::flowProviderModels::frozen::matrixFractionAt
+(
+    const point& x,
+    const label celli,
+    const scalar t,
+    vector& gradAlpha
+) const
+{
+    if (!twoPhase())
+    {
+        gradAlpha = Zero;
+        return 1;
+    }
+    if (!alpha_.valid())
+    {
+        alpha_.reset
+        (
+            new matrixFractionField
+            (
+                level_->mesh(), level_->interp().perPoint()
+            )
+        );
+        alpha_->update(level_->alpha1(), 0);
+    }
+    return alpha_->value(x, sampler_->sameMesh() ? celli : -1, gradAlpha);
+}
+
+
 // ************************************************************************* //

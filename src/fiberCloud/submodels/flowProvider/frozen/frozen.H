@@ -67,6 +67,7 @@ SourceFiles
 
 #include "sampledFlowProvider.H"
 #include "flowLevel.H"
+#include "matrixFractionField.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -95,6 +96,9 @@ class frozen
 
         //- The flow at the chosen time
         autoPtr<flowLevel> level_;
+
+        //- alpha1 of that time at points (made on first use)
+        mutable autoPtr<matrixFractionField> alpha_;
 
 
 
@@ -142,6 +146,15 @@ public:
         //- alpha1 of the read time in the flow cell of celli (two phases;
         //  else 1)
         scalar matrixFraction(const label celli) const override;
+
+        //- alpha1 of the read time at x (interpolated as the flow)
+        scalar matrixFractionAt
+        (
+            const point& x,
+            const label celli,
+            const scalar t,
+            vector& gradAlpha
+        ) const override;
 };
 
 

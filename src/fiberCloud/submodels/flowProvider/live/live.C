@@ -154,6 +154,36 @@ void Foam::flowProviderModels::live::update() const
 }
 
 
+void Foam::flowProviderModels::live::updateAlpha() const
+{
+    const label ti = mesh_.time().timeIndex();
+    if (!alphaNew_.valid())
+    {
+        alphaOld_.reset(new matrixFractionField(mesh_, cellPoint_));
+        alphaNew_.reset(new matrixFractionField(mesh_, cellPoint_));
+    }
+    if (alphaNew_->index() == ti)
+    {
+        return;
+    }
+    const volScalarField& alpha1 =
+        mesh_.lookupObject<incompressibleTwoPhaseMixture>
+        (
+            "transportProperties"
+        ).alpha1();
+    if (alphaNew_->index() == ti - 1)
+    {
+        // The end of the last step is the start of this one
+        alphaOld_.swap(alphaNew_);
+    }
+    else
+    {
+        alphaOld_->update(alpha1.oldTime(), ti - 1);
+    }
+    alphaNew_->update(alpha1, ti);
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::flowProviderModels::live::live
@@ -166,7 +196,8 @@ Foam::flowProviderModels::live::live
     sampledFlowProvider(dict, typeName, mesh, rho),
     UName_(coeffs_.getOrDefault<word>("U", "U")),
     etaIndex_(-1),
-    reported_(false)
+    reported_(false),
+    cellPoint_(true)
 {
     if (!mesh.foundObject<volVectorField>(UName_))
     {
@@ -190,7 +221,7 @@ Foam::flowProviderModels::live::live
     );
 
     // Validate the interpolation name now (the levels make their own)
-    interpolationModel::New(coeffs_);
+    cellPoint_ = interpolationModel::New(coeffs_)->perPoint();
     sampler_.reset(new flowSampler(mesh, mesh));
 
     // The viscosity of the start time: the transport model keeps no old
@@ -290,6 +321,35 @@ Foam::scalar Foam::flowProviderModels::live::matrixFraction
     const incompressibleTwoPhaseMixture* mixture =
         mesh_.findObject<incompressibleTwoPhaseMixture>("transportProperties");
     return mixture ? mixture->alpha1()[celli] : 1;
+}
+
+
+Foam::scalar Foam::flowProviderModels::live::matrixFractionAt
+(
+    const point& x,
+    const label celli,
+    const scalar t,
+    vector& gradAlpha
+) const
+{
+    if (!twoPhase())
+    {
+        gradAlpha = Zero;
+        return 1;
+    }
+    updateAlpha();
+
+    // Fiber time t between the step's start (old level) and end (new), as
+    // in sample()
+    const Time& rt = mesh_.time();
+    const scalar dt = rt.deltaTValue();
+    const scalar w =
+        dt > 0 ? min(max((t - (rt.value() - dt))/dt, 0), 1) : 1;
+    vector g0, g1;
+    const scalar a0 = alphaOld_->value(x, celli, g0);
+    const scalar a1 = alphaNew_->value(x, celli, g1);
+    gradAlpha = (1 - w)*g0 + w*g1;
+    return (1 - w)*a0 + w*a1;
 }
 
 

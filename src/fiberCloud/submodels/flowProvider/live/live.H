@@ -66,6 +66,7 @@ SourceFiles
 
 #include "sampledFlowProvider.H"
 #include "interpolationModel.H"
+#include "matrixFractionField.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -110,6 +111,14 @@ class live
         //- The eta range was logged (at the first step)
         mutable bool reported_;
 
+        //- The interpolation is cellPoint (else cellCentreGradient)
+        bool cellPoint_;
+
+        //- alpha1 at the start (old) and end (new) of the solver's last
+        //  step, at points (two phases; made on first use)
+        mutable autoPtr<matrixFractionField> alphaOld_;
+        mutable autoPtr<matrixFractionField> alphaNew_;
+
 
     // Private Member Functions
 
@@ -127,6 +136,9 @@ class live
 
         //- Remake the levels at a new time step
         void update() const;
+
+        //- Remake the alpha1 levels at a new time step (two phases)
+        void updateAlpha() const;
 
 
 public:
@@ -163,6 +175,17 @@ public:
         //- alpha1 of the solver's mixture (the solver's current alpha
         //  field) in cell celli (two phases; else 1)
         scalar matrixFraction(const label celli) const override;
+
+        //- alpha1 at x at fiber time t, linear in time between the
+        //  solver's alpha1.oldTime() and alpha1, each interpolated as the
+        //  flow (two phases; else 1)
+        scalar matrixFractionAt
+        (
+            const point& x,
+            const label celli,
+            const scalar t,
+            vector& gradAlpha
+        ) const override;
 };
 
 

@@ -58,6 +58,40 @@ Foam::label Foam::flowProviderModels::timeSeries::bracket
 }
 
 
+const Foam::matrixFractionField&
+Foam::flowProviderModels::timeSeries::alphaLevel
+(
+    const label i,
+    const label keep
+) const
+{
+    for (label k = 0; k < 2; ++k)
+    {
+        if (!alpha_[k].valid())
+        {
+            alpha_[k].reset
+            (
+                new matrixFractionField
+                (
+                    level_[0]->mesh(), level_[0]->interp().perPoint()
+                )
+            );
+        }
+    }
+    for (label k = 0; k < 2; ++k)
+    {
+        if (alpha_[k]->index() == i)
+        {
+            return alpha_[k]();
+        }
+    }
+    const label k = (keep >= 0 && alpha_[0]->index() == keep) ? 1 : 0;
+    // The flow level of times_[i] (loaded if needed, keeping that of keep)
+    alpha_[k]->update(level(i, keep).alpha1(), i);
+    return alpha_[k]();
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::flowProviderModels::timeSeries::timeSeries
@@ -204,6 +238,33 @@ Foam::scalar Foam::flowProviderModels::timeSeries::matrixFraction
     // time lies past the last samples' bracket (the next step needs it)
     const flowLevel& hi = level(alphaIndex_, alphaIndex_ - 1);
     return hi.alpha1()[sampler_->flowCell(celli)];
+}
+
+
+Foam::scalar Foam::flowProviderModels::timeSeries::matrixFractionAt
+(
+    const point& x,
+    const label celli,
+    const scalar t,
+    vector& gradAlpha
+) const
+{
+    if (!twoPhase())
+    {
+        gradAlpha = Zero;
+        return 1;
+    }
+    // The bracket [t_i, t_i+1] holding t and the weight of sample()
+    const label i = bracket(t);
+    const scalar t0 = times_[i].value();
+    const scalar t1 = times_[i + 1].value();
+    const scalar w = min(max((t - t0)/(t1 - t0), 0), 1);
+    const label hint = sampler_->sameMesh() ? celli : -1;
+    vector g0, g1;
+    const scalar a0 = alphaLevel(i, i + 1).value(x, hint, g0);
+    const scalar a1 = alphaLevel(i + 1, i).value(x, hint, g1);
+    gradAlpha = (1 - w)*g0 + w*g1;
+    return (1 - w)*a0 + w*a1;
 }
 
 

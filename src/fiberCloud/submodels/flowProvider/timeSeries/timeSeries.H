@@ -65,6 +65,7 @@ SourceFiles
 
 #include "sampledFlowProvider.H"
 #include "flowLevel.H"
+#include "matrixFractionField.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -95,6 +96,9 @@ class timeSeries
         //- Index in times_ of the time each level holds (-1: none)
         mutable label held_[2];
 
+        //- alpha1 of two written times at points (index(): in times_)
+        mutable autoPtr<matrixFractionField> alpha_[2];
+
         //- The fiber case's time of the last matrixFraction and the
         //  index in times_ of the level that answered it
         mutable scalar alphaTime_;
@@ -111,6 +115,13 @@ class timeSeries
         //- Index i of the bracket [t_i, t_i+1] of written times holding
         //  time t (clamped to the first and the last bracket)
         label bracket(const scalar t) const;
+
+        //- alpha1 of times_[i] at points (never replacing that of keep)
+        const matrixFractionField& alphaLevel
+        (
+            const label i,
+            const label keep
+        ) const;
 
 
 public:
@@ -152,6 +163,16 @@ public:
         //  the bracket holding the fiber case's current time (two
         //  phases; else 1)
         scalar matrixFraction(const label celli) const override;
+
+        //- alpha1 at x at time t: linear in time between the bracket's
+        //  written times, each interpolated as the flow
+        scalar matrixFractionAt
+        (
+            const point& x,
+            const label celli,
+            const scalar t,
+            vector& gradAlpha
+        ) const override;
 };
 
 
