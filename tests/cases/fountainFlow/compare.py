@@ -16,15 +16,18 @@ linear interpolation is
     |e| <= (W^2/8) max |U_tt|,
 and W^2 U_tt is measured by the second difference of the written fields,
 d2U_i = U_i+1 - 2 U_i + U_i-1, so |e| <= E_i = c max|d2U|/8 over the
-interval (the larger of its two ends), where c = 2 covers the variation
+interval (the larger of its two ends, the first interval its end only: the
+fibers' run starts at its start), where c = 2 covers the variation
 of U_tt between the point the second difference measures and the rest of
 the interval. A rigid force-free fiber moves with a weighted mean of u over
 its length, so its centre error obeys d|delta|/dt <= Lambda |delta| + E
-with Lambda the largest eigenvalue of the rate of strain D over the
-polymer (Gronwall), i.e.
-    |delta(t_k)| <= sum_i W E_i exp(Lambda (t_k - t_i)).
-E and Lambda are taken over the polymer cells more than one cell from
-alpha < 0.5 (where the compared fibers sample), at the written times."""
+with Lambda the largest eigenvalue of the rate of strain D where it
+samples (Gronwall), i.e. over each interval
+    |delta(t_i+1)| <= exp(Lambda_i W) (|delta(t_i)| + W E_i).
+E_i and Lambda_i are the largest over the cells the compared fibers
+sample (within 1.5 cells of their hinges and segment centres at t_i or
+t_i+1: the cell and its interpolation stencil), from the written fields at
+both ends of the interval."""
 import os
 import re
 import sys
@@ -56,7 +59,10 @@ nx, ny = len(xs), len(ys)
 ts = [t for t in times(series) if t in times(flow)]
 t0 = ts[0]
 ts = ts[1:]
-flowTimes = sorted((d for d in os.listdir(flow) if os.path.exists(f"{flow}/{d}/U")), key=float)
+# The flow's written times from the one before the fibers' start (the
+# second difference at the start needs it; t = 0 is the state at rest)
+flowTimes = sorted((d for d in os.listdir(flow) if os.path.exists(f"{flow}/{d}/U")
+                    and float(d) > 0), key=float)
 
 
 def centresOfMass(c):
@@ -88,43 +94,75 @@ for t in [t0] + ts:
     keep = far if keep is None else keep & far
 keep = sorted(keep)
 
-# E_i per write interval and Lambda, over the polymer more than a cell
-# from alpha < 0.5
+# Per write interval [t_i, t_i+1]: E_i and Lambda_i over the cells the
+# compared fibers sample (their cells and stencil neighbours at t_i or
+# t_i+1, the live run's), at both written ends
 U = {t: internal(f"{flow}/{t}/U")[:, :2] for t in flowTimes}
-alphas = {t: internal(f"{flow}/{t}/alpha.polymer") for t in flowTimes}
-inside = {t: gasDistance(alphas[t], cc) > dx for t in flowTimes}
 order = np.lexsort((cc[:, 0], cc[:, 1]))  # y-major, x fastest
-lam = 0.0
-for t in flowTimes:
-    if float(t) < float(t0) - 1e-12:
-        continue
+back = np.argsort(order)
+
+
+def strainEig(t):
+    """Largest eigenvalue of the rate of strain in the plane, per cell"""
     u = U[t][order].reshape(ny, nx, 2)
     dudx, dudy = np.gradient(u[..., 0], dx, axis=1), np.gradient(u[..., 0], dx, axis=0)
     dvdx, dvdy = np.gradient(u[..., 1], dx, axis=1), np.gradient(u[..., 1], dx, axis=0)
-    # largest eigenvalue of D in the plane: (tr D)/2 + sqrt(((Dxx-Dyy)/2)^2 + Dxy^2)
     eig = 0.5*(dudx + dvdy) + np.sqrt((0.5*(dudx - dvdy))**2 + (0.5*(dudy + dvdx))**2)
-    lam = max(lam, eig.reshape(-1)[np.argsort(order)][inside[t]].max())
-tf = [float(t) for t in flowTimes]
-d2 = {}
-for i in range(1, len(flowTimes) - 1):
-    m = inside[flowTimes[i]]
-    d2[i] = np.linalg.norm(U[flowTimes[i + 1]] - 2*U[flowTimes[i]] + U[flowTimes[i - 1]], axis=1)[m].max()
-E = []
-for i in range(len(flowTimes) - 1):
-    ends = [d2[j] for j in (i, i + 1) if j in d2]
-    E.append((tf[i], tf[i + 1] - tf[i], C*max(ends)/8))
+    return eig.reshape(-1)[back]
+
+
+reach = 1.5*dx   # a cell and the neighbours of its interpolation stencil
+
+
+def region(ta, tb):
+    """Cells within 1.5 cells of a segment centre or hinge of a compared
+    fiber at ta or tb (live run)"""
+    pts = []
+    for t in (ta, tb):
+        c = readCloud(flow, t)
+        m = np.isin(c["fiberId"].astype(int), keep)
+        x0 = c["startHinge"][m]
+        x1 = x0 + c["length"][m, None]*c["direction"][m]
+        pts += [x0[:, :2], 0.5*(x0 + x1)[:, :2], x1[:, :2]]
+    pts = np.vstack(pts)
+    d = np.sqrt(((cc[:, None, :2] - pts[None, :, :])**2).sum(axis=2)).min(axis=1)
+    return d < reach
+
+
+fi = [t for t in flowTimes if float(t) >= float(t0) - 1e-12]
+idx = {t: flowTimes.index(t) for t in fi}
+intervals = []
+for ta, tb in zip(fi[:-1], fi[1:]):
+    m = region(ta, tb)
+    d2 = []
+    for t in (ta, tb):
+        k = idx[t]
+        # second differences within the fibers' run (t >= t0 + W: the one
+        # at t0 would reach back to the flow before the fibers started)
+        if float(t) > float(t0) + 1e-12 and k < len(flowTimes) - 1:
+            d2.append(np.linalg.norm(U[flowTimes[k + 1]] - 2*U[t] + U[flowTimes[k - 1]],
+                                     axis=1)[m].max())
+    E = C*max(d2)/8
+    lam = max(strainEig(ta)[m].max(), strainEig(tb)[m].max(), 0.0)
+    intervals.append((float(ta), float(tb), E, lam))
 print(f"compare.py: {len(keep)} fibers > 2 cells (2 x {dx:.4g} m) from alpha = 0.5 at every write,"
-      f" {len(ts)} write times; Lambda {lam:.4g} 1/s, E per interval {min(e[2] for e in E):.3g}"
-      f" .. {max(e[2] for e in E):.3g} m/s")
+      f" {len(ts)} write times; per interval over the cells within {reach:.3g} m of them:"
+      f" E {min(v[2] for v in intervals):.3g} .. {max(v[2] for v in intervals):.3g} m/s,"
+      f" Lambda {min(v[3] for v in intervals):.3g} .. {max(v[3] for v in intervals):.3g} 1/s")
 if len(keep) < 5:
     print("FAILED: fewer than 5 fibers to compare")
     sys.exit(1)
 
+# Gronwall over the intervals: delta_i+1 <= exp(Lambda_i W) (delta_i + W E_i)
+boundAt, b = {}, 0.0
+for ta, tb, E, lam in intervals:
+    b = np.exp(lam*(tb - ta))*(b + (tb - ta)*E)
+    boundAt[round(tb, 12)] = b
+
 worstRatio, rows = 0.0, []
 for t in ts:
     tk = float(t)
-    bound = sum(W*e*np.exp(lam*(tk - ti)) for ti, W, e in E
-                if ti >= float(t0) - 1e-12 and ti < tk - 1e-12)
+    bound = boundAt[round(tk, 12)]
     dev = max(np.linalg.norm(comA[t][f][0] - comB[t][f][0]) for f in keep)
     moved = max(np.linalg.norm(comA[t][f][0] - comA[t0][f][0]) for f in keep)
     rows.append((tk, dev, bound, moved))

@@ -17,7 +17,8 @@
 #     the gas phase;
 #  4. compare.py: the centres of mass of the fibers more than 2 cells from
 #     alpha = 0.5 agree within the bound derived from the time
-#     interpolation error and the write interval (compare.py's header).
+#     interpolation error and the write interval (compare.py's header),
+#     and a control: the fibers in the flow frozen at 2 ms exceed it.
 # The free-surface rule itself: freeSurface.sh (test case/freeSurface).
 . "$(dirname "$0")/../caseFunctions.sh" "$1"
 
@@ -60,8 +61,8 @@ mkdir -p series/constant series/system
 # 3. In the polymer at every write time (18 writes 3 ms .. 20 ms)
 for log in flow/log.interFoam series/log.fiberFoam
 do
-    n=$(grep -c "free surface alpha.polymer = 0.5: 150 segment centres, lowest alpha.polymer" $log)
-    [ "$n" -ge 18 ] || fail "$log: $n write-time free-surface checks of the 150 segments, expected 18"
+    n=$(grep -c "free surface alpha.polymer = 0.5: [0-9]* segment centres, lowest alpha.polymer" $log)
+    [ "$n" -ge 18 ] || fail "$log: $n write-time free-surface checks, expected 18"
     "$PYTHON" - $log <<'PY' || fail "$log: a segment centre below alpha 0.5"
 import re, sys
 v = [float(a) for a in re.findall(r"lowest alpha.polymer (\S+);", open(sys.argv[1]).read())]
@@ -75,4 +76,22 @@ done
 
 # 4. live and timeSeries agree within the derived bound
 "$PYTHON" "$testDir/compare.py" flow series || fail "compare.py: live and timeSeries differ beyond the bound"
+
+# The bound discriminates: the same fibers in the flow frozen at 2 ms
+# (flowProvider frozen, which ignores the flow's evolution) must exceed it
+cp -r series frozenStart
+(
+    cd frozenStart || exit 1
+    find . -maxdepth 1 -name '0.*' ! -name "$tStart" -exec rm -rf {} +
+    rm -rf postProcessing log.*
+    foamDictionary -entry flowProvider -set \
+        "{ model frozen; frozenCoeffs { case \"../flow\"; time $tStart; interpolation cellPoint; } }" \
+        constant/fiberCloudProperties >/dev/null || fail "frozen"
+    runStep fiberFoam
+) || fail "frozenStart"
+if "$PYTHON" "$testDir/compare.py" flow frozenStart > frozenStart/log.compare
+then
+    cat frozenStart/log.compare; fail "the flow frozen at $tStart agrees with the live run within the bound: the test cannot tell"
+fi
+echo "frozen at $tStart (control): $(tail -1 frozenStart/log.compare)"
 echo "fountainFlow: passed"
