@@ -35,8 +35,7 @@ THETA = 90          # static contact angle [deg]
 # Carbon fibers (Table 3: d 7 um, mean L 0.5 mm, 5 % in the initial
 # cluster; E and sigmaU of a standard-modulus PAN fiber, T300 class)
 FIBER_D = 7e-6
-FIBER_L = 5e-4
-FIBER_LSD = 1e-4        # our choice: normal spread of the lengths
+FIBER_LMIN, FIBER_LMAX = 4e-4, 6e-4   # our choice: uniform lengths, mean 0.5 mm
 FIBER_SEG = 1e-4        # segment length: 5 segments of l/d 14
 FIBER_E = 230e9
 FIBER_SIGMAU = 3.53e9
@@ -44,18 +43,18 @@ FIBER_SIGMAU = 3.53e9
 # its fibers: count or volume fraction
 CLUSTERS = {
     "test":    dict(x=(1.1, 1.6), y=(-0.25, 0.25), count=30),
-    "default": dict(x=(1.2, 1.8), y=(-0.1, 0.1), fraction=0.05),
+    "default": dict(x=(1.4, 1.8), y=(-0.075, 0.075), fraction=0.05),
     "full":    dict(x=(1.0, 2.0), y=(-1/6, 1/6), fraction=0.05),
 }
 
 # size: cells across the gap, slit length / H, front at / H, end time, deltaT,
 # write interval
 SIZES = {
-    "test":    dict(ny=12, lx=2.5, xf=1.75, lz=0.6e-3, endTime=0.02,
+    "test":    dict(ny=12, lx=2.5, xf=1.75, lz=0.8e-3, endTime=0.02,
                     deltaT=4e-5, write=1e-3),
-    "default": dict(ny=12, lx=3.0, xf=2.0, lz=0.6e-3, endTime=0.12,
+    "default": dict(ny=12, lx=3.0, xf=2.0, lz=0.8e-3, endTime=0.12,
                     deltaT=4e-5, write=2e-3),
-    "full":    dict(ny=24, lx=4.0, xf=2.5, lz=0.6e-3, endTime=0.3,
+    "full":    dict(ny=24, lx=4.0, xf=2.5, lz=0.8e-3, endTime=0.3,
                     deltaT=1.25e-5, write=2e-3),
 }
 
@@ -268,13 +267,15 @@ def fibers(d, size, provider, contacts):
     if contacts:
         # A_ev = eta gdot_ref l^2 with gdot_ref = 2V/H, the shear rate of
         # the polymer's core where the cluster interacts (README.md); the
-        # guard's contact rule gdot_ref l dt < a/B_ev then holds at the
-        # solver's deltaT
+        # fiber step is half the solver's (the guard's contact rule
+        # gdot_ref l dt < a/B_ev at a third of its limit: at the solver's
+        # step, 0.7 of it, the jammed cluster at the front blew up); skin
+        # 1e-5 m, ten end displacements per step
         contact = """
 contact
 {
     model       excludedVolume;
-    excludedVolumeCoeffs { shearRateRef %g; }
+    excludedVolumeCoeffs { shearRateRef %g; skin 1e-5; }
 }
 wall            { model wallPatches; }
 """ % (2*V/H)
@@ -305,13 +306,14 @@ cloud       fiberCloud;
 method      box;
 boxCoeffs   {{ min ({c['x'][0]*H:g} {c['y'][0]*H:g} 0); max ({c['x'][1]*H:g} {c['y'][1]*H:g} {lz:g}); }}
 {target}
-length      {{ distribution normal; mean {FIBER_L:g}; sd {FIBER_LSD:g}; }}
+length      {{ distribution uniform; min {FIBER_LMIN:g}; max {FIBER_LMAX:g}; }}
 diameter    {{ distribution fixed; value {FIBER_D:g}; }}
 segmentLength {FIBER_SEG:g};
 orientation {{ type random3D; }}
 packing     rsa;
 seed        1;
 """)
+    nSub = 2 if contacts else 1
     if provider == "live":
         with open(os.path.join(d, "system/controlDict"), "a") as f:
             f.write("""
@@ -321,9 +323,10 @@ functions
     {
         type        fiberCloud;
         libs        ("libfiberCloud.so");
+        nSubCycles  %d;
     }
 }
-""")
+""" % nSub)
     else:
         write(os.path.join(d, "system/controlDict"), "dictionary",
               "controlDict", f"""
@@ -334,7 +337,7 @@ startFrom       startTime;
 startTime       0;
 stopAt          endTime;
 endTime         {s['endTime']};
-deltaT          {s['deltaT']};
+deltaT          {s['deltaT']/nSub:.10g};
 writeControl    runTime;
 writeInterval   {s['write']};
 purgeWrite      0;
