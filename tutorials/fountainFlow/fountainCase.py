@@ -43,7 +43,7 @@ FIBER_SIGMAU = 3.53e9
 # its fibers: count or volume fraction
 CLUSTERS = {
     "test":    dict(x=(1.1, 1.6), y=(-0.25, 0.25), count=30),
-    "default": dict(x=(1.4, 1.8), y=(-0.075, 0.075), fraction=0.05),
+    "default": dict(x=(1.7, 1.875), y=(-1/6, 1/6), fraction=0.05),
     "full":    dict(x=(1.0, 2.0), y=(-1/6, 1/6), fraction=0.05),
 }
 

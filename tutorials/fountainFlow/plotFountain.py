@@ -94,7 +94,7 @@ def angle(R):
 cc = internal(f"{flow}/0/C")
 xs, ys = np.unique(np.round(cc[:, 0], 12)), np.unique(np.round(cc[:, 1], 12))
 dx, nx, ny = xs[1] - xs[0], len(xs), len(ys)
-order = np.lexsort((cc[:, 0], cc[:, 1]))
+order = np.lexsort((np.round(cc[:, 0], 10), np.round(cc[:, 1], 10)))  # rounded: roundoff
 Lx = nx*dx
 times = sorted((d for d in os.listdir(flow) if os.path.isdir(f"{flow}/{d}/lagrangian/fiberCloud")),
                key=float)
@@ -133,7 +133,8 @@ def nearest(tWant):
 
 
 snaps = [nearest(tStart + D*H/V) for D in SNAP]
-fig, axes = plt.subplots(len(snaps), 1, figsize=(8, 1.9*len(snaps) + 0.6), squeeze=False)
+fig, axes = plt.subplots(len(snaps), 1, figsize=(8, 2.1*len(snaps) + 0.6), squeeze=False,
+                         gridspec_kw={"hspace": 0.55})
 rows = []
 cmap = plt.get_cmap("viridis")
 for ax, t in zip(axes[:, 0], snaps):

@@ -98,7 +98,7 @@ keep = sorted(keep)
 # compared fibers sample (their cells and stencil neighbours at t_i or
 # t_i+1, the live run's), at both written ends
 U = {t: internal(f"{flow}/{t}/U")[:, :2] for t in flowTimes}
-order = np.lexsort((cc[:, 0], cc[:, 1]))  # y-major, x fastest
+order = np.lexsort((np.round(cc[:, 0], 10), np.round(cc[:, 1], 10)))  # y-major, x fastest (rounded: the centres carry roundoff)
 back = np.argsort(order)
 
 
