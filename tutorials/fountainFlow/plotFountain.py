@@ -6,8 +6,9 @@ tutorial (README.md) from the interFoam case FLOW (the fibers moved live)
 and the fiberFoam case SERIES (timeSeries over FLOW's written times).
 
   snapshots.png       alpha.polymer and the fibers (x-y projection, coloured
-                      by |angle| from the x axis) at piston displacements
-                      0, 1, 2, 3 H (full: 0, 2, 4, 6, 7.5 H), cf. Figs. 46-47
+                      by |angle| from the x axis) at 0, 1/3, 2/3 and all of
+                      the run's piston displacement (full: quarters),
+                      cf. Figs. 46-47
   fountain.csv        per snapshot: the front on the centre line, the
                       fiber-free gap between the front and the nearest
                       segment centre in the core |y| < H/4, the fiber-free
@@ -34,7 +35,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from fountainCase import H, V  # noqa: E402
 
 flow, series, size = sys.argv[1], sys.argv[2], sys.argv[3]
-SNAP = {"test": [0, 0.5], "default": [0, 1, 2, 3], "full": [0, 2, 4, 6, 7.5]}[size]
+# Snapshots at fractions of the run's final piston displacement
+SNAP = [0, 1/3, 2/3, 1] if size != "full" else [0, 0.25, 0.5, 0.75, 1]
 
 
 def internal(path):
@@ -132,7 +134,8 @@ def nearest(tWant):
     return min(times, key=lambda t: abs(float(t) - tWant))
 
 
-snaps = [nearest(tStart + D*H/V) for D in SNAP]
+tEnd = float(times[-1])
+snaps = [nearest(tStart + f*(tEnd - tStart)) for f in SNAP]
 fig, axes = plt.subplots(len(snaps), 1, figsize=(8, 2.1*len(snaps) + 0.6), squeeze=False,
                          gridspec_kw={"hspace": 0.55})
 rows = []
