@@ -20,8 +20,8 @@
 #    far above the roundoff of the tracked centres, 1e-18 m, and far below
 #    a cell); the fibers have reached the surface and stay whole (the
 #    guard's invariants): the leading centre within 0.7 cells of it at the
-#    end (a projection puts it on alpha 0.55 of the linearised field, 0.05
-#    cells before the face with cellPoint, 0.6 cells with
+#    end (a projection puts it on alpha 0.501 of the linearised field,
+#    0.001 cells before the face with cellPoint, 0.5 cells with
 #    cellCentreGradient, whose gas cell's alpha is 0.25 - 0.5 (x - x_f)/dx);
 #  - bad input: alphaTarget 0.5 (FatalIOError naming the keyword), the
 #    rule on a single-phase flow (FatalIOError), a fiber seeded in the

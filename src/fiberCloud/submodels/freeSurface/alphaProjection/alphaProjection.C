@@ -29,7 +29,7 @@ namespace
     Foam::scalar readTarget(const Foam::dictionary& coeffs)
     {
         using namespace Foam;
-        const scalar a = coeffs.getOrDefault<scalar>("alphaTarget", 0.55);
+        const scalar a = coeffs.getOrDefault<scalar>("alphaTarget", 0.501);
         if (!(a > freeSurfaceModel::alphaFree && a <= 1))
         {
             FatalIOErrorInFunction(coeffs)

@@ -37,7 +37,7 @@ Usage
         model       alphaProjection;
         alphaProjectionCoeffs
         {
-            alphaTarget     0.55;   // optional, in (0.5, 1]
+            alphaTarget     0.501;  // optional, in (0.5, 1]
             maxIterations   20;     // optional, >= 1
         }
     }
@@ -45,7 +45,7 @@ Usage
 
     \table
         Property      | Description                            | Required | Default
-        alphaTarget   | alpha1 a projected centre is put on    | no       | 0.55
+        alphaTarget   | alpha1 a projected centre is put on    | no       | 0.501
         maxIterations | Newton steps per fiber and step        | no       | 20
     \endtable
 

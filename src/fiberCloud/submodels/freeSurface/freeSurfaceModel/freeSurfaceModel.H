@@ -29,7 +29,7 @@ Usage
     freeSurface
     {
         model       alphaProjection;    // none | alphaProjection
-        alphaProjectionCoeffs { alphaTarget 0.55; maxIterations 20; }
+        alphaProjectionCoeffs { alphaTarget 0.501; maxIterations 20; }
     }
     \endverbatim
 
