@@ -53,6 +53,7 @@ Foam::fiberStepGuard::fiberStepGuard
     dtBending_(GREAT),
     dtContact_(GREAT),
     hingeRate_(0),
+    hingeLength_(0),
     implicitBending_(false),
     dtChecked_(-1),
     nWarnings_(0)
@@ -381,6 +382,7 @@ void Foam::fiberStepGuard::hingeStiffness
         (
             hydro, all.nSegments(fMin), lMin, m.d, m.E, etaMin[fMin]
         );
+        hingeLength_ = all.contourLength(fMin);
         hingeWhy_ = "fiber " + Foam::name(label(all.id[fMin])) + " ("
           + Foam::name(all.nSegments(fMin)) + " segments of " + Foam::name(lMin)
           + " m, d " + Foam::name(m.d) + " m, E " + Foam::name(m.E)
@@ -394,12 +396,11 @@ void Foam::fiberStepGuard::checkHingeStiffness() const
 {
     // Beyond about 1e10 (measured, docs/tradeStudy.md "Stability map") the
     // round-off of the implicit hinge solve, relative to the drag that sets
-    // the fiber's rotation, turns the rotation wrong without any blow-up
-    if
-    (
-        implicitBending_ && hingeRate_ > hingeRateRatioMax*gdotRef_
-     && gdotRef_ > 0
-    )
+    // the fiber's rotation, turns the rotation wrong without any blow-up. A
+    // shear rate below the round-off of the velocity (gdot L < 1e-9 U_ref:
+    // a uniform flow) turns no fiber: nothing to resolve
+    const bool shear = gdotRef_*hingeLength_ > 1e-9*Uref_ && gdotRef_ > 0;
+    if (implicitBending_ && shear && hingeRate_ > hingeRateRatioMax*gdotRef_)
     {
         violation
         (

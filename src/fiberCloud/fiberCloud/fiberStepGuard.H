@@ -131,6 +131,7 @@ class fiberStepGuard
         //- Bending on: the fastest hinge relaxation rate [1/s] of the
         //  stiffest fiber (0: none) and which fiber; implicit or explicit
         scalar hingeRate_;
+        scalar hingeLength_;
         string hingeWhy_;
         bool implicitBending_;
 
