@@ -30,11 +30,13 @@ class Poiseuille:
 
     def knobs(self, quick):
         ns = (11, 23, 47) if quick else (11, 23, 47, 95)
-        return [("interpolation", f"{mode} N {n}", dict(mode=mode, n=n))
-                for mode in ("cellPoint", "cellCentreGradient") for n in ns]
+        out = [("interpolation", f"{mode} N {n}", dict(mode=mode, n=n))
+               for mode in ("cellPoint", "cellCentreGradient") for n in ns]
+        return out + [("accuracy", f"{p} N 23", dict(accuracy=p, n=23, dt=dt))
+                      for p, dt in (("fast", 0.05), ("balanced", 0.01), ("accurate", 0.0025))]
 
     def run(self, work, s):
-        n, mode, dt = s["n"], s["mode"], 0.01
+        n, mode, dt = s["n"], s.get("mode"), s.get("dt", 0.01)
         flow = f"{work}.flow"
         self._flow(flow, n)
         chains = [fc.straightChain((0.05 + 0.1*k, y, 0.0), (1, 0, 0), 10*D, 1)
@@ -44,15 +46,19 @@ class Poiseuille:
             shutil.copytree(f"{flow}/system", f"{case}/system", dirs_exist_ok=True)
             fc.seedDict(case, D)
             fc.fibersCsv(case, chains)
-            fc.properties(case, {
+            coeffs = {"case": f'"{os.path.abspath(flow)}"', "time": 0}
+            props = {
                 "material": {"rho": 1000.0, "E": 1e12, "sigmaU": 1e15},
                 "hydrodynamics": {"model": "slenderBody"},
-                "flowProvider": {"model": "frozen",
-                                 "frozenCoeffs": {"case": f'"{os.path.abspath(flow)}"',
-                                                  "time": 0, "interpolation": mode}},
-                "integrator": {"model": "adamsBashforth2"},
+                "flowProvider": {"model": "frozen", "frozenCoeffs": coeffs},
                 "bending": {"model": "linearHinge", "linearHingeCoeffs": {"implicit": True}},
-                "logInterval": 100000, "orientationInterval": 10})
+                "logInterval": 100000, "orientationInterval": max(1, round(0.1/dt))}
+            if "accuracy" in s:     # the preset's own integrator and interpolation
+                props["accuracy"] = s["accuracy"]
+            else:
+                coeffs["interpolation"] = mode
+                props["integrator"] = {"model": "adamsBashforth2"}
+            fc.properties(case, props)
         r = fc.Run(work, dt, self.strain, write).run()
         if r["ok"]:
             re = fc.coxRe(10)

@@ -25,6 +25,8 @@ import numpy as np
 import foamCase as fc
 
 GDOT = 1.0
+# accuracy presets: the strain per step each one stands for (fiberCloud.C)
+PRESETS = {"fast": 0.05, "balanced": 0.01, "accurate": 0.0025}
 GRADU = [[0, GDOT, 0], [0, 0, 0], [0, 0, 0]]
 D = 0.01
 
@@ -71,6 +73,8 @@ class Jeffery:
                 out.append(("deltaT", f"{tag} {dt:g}", dict(dt=dt, integrator=integ)))
         for n in (1, 2, 4, 5, 10, 20):
             out.append(("segments", str(n), dict(nSeg=n)))
+        for preset, strain in PRESETS.items():
+            out.append(("accuracy", preset, dict(accuracy=preset, dt=strain)))
         for m in ("beadChain", "slenderBody"):
             out.append(("hydrodynamics", f"{m}, own law", dict(model=m)))
             out.append(("hydrodynamics", f"{m}, vs Cox re", dict(model=m, reference="cox")))
@@ -99,8 +103,13 @@ class Jeffery:
             fc.boxMesh(case, (-1.3, -0.3, -0.4), (1.3, 0.3, 0.4), (13, 3, 4))
             fc.seedDict(case, D)
             fc.fibersCsv(case, chains)
-            fc.properties(case, flowProps(model, s.get("integrator", "adamsBashforth2"),
-                                          s.get("implicit", True), s.get("E", 1e12), interval))
+            props = flowProps(model, s.get("integrator", "adamsBashforth2"),
+                              s.get("implicit", True), s.get("E", 1e12), interval)
+            if "accuracy" in s:     # the preset's own defaults
+                props["accuracy"] = s["accuracy"]
+                del props["integrator"]
+                props["bending"] = {"model": "linearHinge"}
+            fc.properties(case, props)
         r = fc.Run(work, dt, strain, write).run()
         if r["ok"]:
             re = fc.coxRe(self.rp) if s.get("reference") == "cox" else \

@@ -133,7 +133,8 @@ void Foam::fiberCloud::warnUnknownKeywords(const dictionary& dict) const
             "material", "hydrodynamics", "flowProvider", "integrator",
             "bending", "contact", "friction", "wall", "breakage",
             "logInterval", "orientationInterval", "eulerianFields",
-            "profile", "guard", "outletPatches", "crossings", "freeSurface"
+            "profile", "guard", "outletPatches", "crossings", "freeSurface",
+            "accuracy", "adjustTimeStepCoeffs"
         }
     );
     warnUnknown(dict.subDict("material"), {"rho", "E", "sigmaU"});
@@ -196,6 +197,80 @@ void Foam::fiberCloud::readMaterial(const dictionary& mat)
 }
 
 
+void Foam::fiberCloud::applyAccuracyPreset(dictionary& dict)
+{
+    // The presets come from the trade study (docs/tradeStudy.md "Presets"):
+    // AB2, implicit bending, the strain per step and the interpolation
+    presetStrain_ = 0;
+    if (!dict.found("accuracy"))
+    {
+        return;
+    }
+    const word preset(dict.get<word>("accuracy"));
+    word interp("cellPoint");
+    if (preset == "fast")
+    {
+        presetStrain_ = 0.05;
+        interp = "cellCentreGradient";
+    }
+    else if (preset == "balanced")
+    {
+        presetStrain_ = 0.01;
+    }
+    else if (preset == "accurate")
+    {
+        presetStrain_ = 0.0025;
+    }
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "accuracy " << preset << ": not a preset; use fast, balanced"
+            << " or accurate (docs/tradeStudy.md \"Presets\")"
+            << exit(FatalIOError);
+    }
+    if (!dict.found("integrator"))
+    {
+        dict.subDictOrAdd("integrator").add("model", word("adamsBashforth2"));
+    }
+    if
+    (
+        dict.isDict("bending")
+     && dict.subDict("bending").getOrDefault<word>("model", "") == "linearHinge"
+    )
+    {
+        dictionary& c = dict.subDict("bending").subDictOrAdd("linearHingeCoeffs");
+        c.add("implicit", true, false);
+    }
+    const word provider(dict.subDict("flowProvider").get<word>("model"));
+    if (provider != "analytic")
+    {
+        dict.subDict("flowProvider").subDictOrAdd(provider + "Coeffs")
+            .add("interpolation", interp, false);
+    }
+    dict.subDictOrAdd("adjustTimeStepCoeffs").add("maxStrain", presetStrain_, false);
+    Info<< "    accuracy " << preset << ": defaults (where no keyword is given)"
+        << " integrator adamsBashforth2, implicit bending, interpolation "
+        << interp << ", strain per step <= " << presetStrain_ << nl;
+}
+
+
+void Foam::fiberCloud::checkPresetStep() const
+{
+    const scalar strain = guard_->shearRateRef()*mesh_.time().deltaTValue();
+    if (presetStrain_ > 0 && strain > presetStrain_*(1 + 1e-9))
+    {
+        WarningInFunction
+            << "Cloud " << name() << ": deltaT " << mesh_.time().deltaTValue()
+            << " s is a strain of " << strain << " per step at the sampled"
+            << " shear rate " << guard_->shearRateRef() << " 1/s, above the"
+            << " accuracy preset's " << presetStrain_ << ": the preset's"
+            << " error (docs/tradeStudy.md \"Presets\") is not reached. Use"
+            << " deltaT <= " << presetStrain_/guard_->shearRateRef()
+            << " s, or adjustTimeStep yes (fiberFoam)" << endl;
+    }
+}
+
+
 void Foam::fiberCloud::readProperties()
 {
     properties_.reset
@@ -212,6 +287,7 @@ void Foam::fiberCloud::readProperties()
             )
         )
     );
+    applyAccuracyPreset(properties_());
     const dictionary& dict = properties_();
     Info<< "Reading " << dict.name() << nl;
 
@@ -337,6 +413,7 @@ void Foam::fiberCloud::start()
         stepper_->integrator(), *bending_, *contact_,
         state_.time(), mesh_.time().deltaTValue()
     );
+    checkPresetStep();
     lengthStart_ = totalLength();
     if (map_->planar().on())
     {
@@ -830,6 +907,7 @@ Foam::fiberCloud::fiberCloud
     state_(mesh, cloudName),
     lengthStart_(0),
     lengthOut_(0),
+    presetStrain_(0),
     nFibersNow_(0),
     nSegmentsNow_(0),
     gasWarned_(false),

@@ -217,6 +217,9 @@ class fiberCloud
         //  through outlets since [m] (the guard's length invariant)
         scalar lengthStart_;
         scalar lengthOut_;
+
+        //- The accuracy preset's strain per step (0: no preset)
+        scalar presetStrain_;
         std::unique_ptr<fiberCrossingRecords> crossings_;
 
         //- The fibers seen parked beyond a boundary that is no outlet in
@@ -251,6 +254,13 @@ class fiberCloud
 
         //- The material block: rho, E, sigmaU
         void readMaterial(const dictionary& mat);
+
+        //- accuracy fast | balanced | accurate: the preset's defaults put
+        //  into the dictionary where the user gave no keyword
+        void applyAccuracyPreset(dictionary& dict);
+
+        //- Warn when deltaT exceeds the preset's strain per step
+        void checkPresetStep() const;
 
         //- The core's stepper with the integrator's and bending's
         //  settings, in the planar mode on a 2-D mesh

@@ -273,6 +273,12 @@ public:
             return min(dtBending_, dtContact_);
         }
 
+        //- The sampled shear rate reference [1/s]
+        scalar shearRateRef() const
+        {
+            return gdotRef_;
+        }
+
         //- The load of the overlap bound [N] (0: no contact law)
         scalar forceBound() const
         {

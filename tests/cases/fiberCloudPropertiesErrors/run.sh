@@ -96,5 +96,9 @@ expectError "mistyped breakage model" "Unknown breakage type criticalAngel" "cri
     -- -entry breakage -set "{ model criticalAngel; }"
 expectError "breakagePeriod 0" "'breakagePeriod'" \
     -- -entry breakage -set "{ model criticalAngle; criticalAngleCoeffs { breakagePeriod 0; } }"
+expectError "unknown accuracy preset" "accuracy slow: not a preset" "fast, balanced" \
+    -- -entry accuracy -set slow
+expectError "adjustTimeStepCoeffs maxStrain <= 0" "'maxStrain'" \
+    -- -entry adjustTimeStepCoeffs -set "{ maxStrain -1; }"
 
 echo "fiberCloudPropertiesErrors: passed ($n bad dictionaries)"
