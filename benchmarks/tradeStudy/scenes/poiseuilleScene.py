@@ -10,10 +10,15 @@ alike and give the CPU time a loop to measure). Error: |T/T_exact - 1| of the Je
 import math
 import os
 import shutil
+import sys
 
 import numpy as np
 
 import foamCase as fc
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
+                                "tests", "cases", "poiseuilleInterpolation"))
+import setup  # noqa: E402
 
 D = 0.01
 
@@ -75,29 +80,12 @@ class Poiseuille:
 
     @staticmethod
     def _flow(flow, n):
-        """The flow case: the Poiseuille channel, U exact at the centres"""
+        """The flow case: the Poiseuille channel of the case test, U exact
+        at the centres (tests/cases/poiseuilleInterpolation/setup.py)"""
         shutil.rmtree(flow, ignore_errors=True)
-        os.makedirs(f"{flow}/system")
-        os.makedirs(f"{flow}/0")
-        os.makedirs(f"{flow}/constant")
-        h = 2.0/n
-        with open(f"{flow}/system/blockMeshDict", "w") as f:
-            f.write(fc.header("dictionary", "system", "blockMeshDict") + f"""
-scale 1;
-vertices ((0 -1 -0.05) (2 -1 -0.05) (2 1 -0.05) (0 1 -0.05)
-          (0 -1 0.05) (2 -1 0.05) (2 1 0.05) (0 1 0.05));
-blocks (hex (0 1 2 3 4 5 6 7) ({n} {n} 1) simpleGrading (1 1 1));
-edges ();
-boundary
-(
-    top {{ type wall; faces ((3 7 6 2)); }}
-    bottom {{ type wall; faces ((1 5 4 0)); }}
-    left {{ type cyclic; neighbourPatch right; faces ((0 4 7 3)); }}
-    right {{ type cyclic; neighbourPatch left; faces ((2 6 5 1)); }}
-    frontAndBack {{ type empty; faces ((0 3 2 1) (4 5 6 7)); }}
-);
-mergePatchPairs ();
-""")
+        for d in ("system", "0", "constant"):
+            os.makedirs(f"{flow}/{d}")
+        setup.mesh(n, flow)
         with open(f"{flow}/system/fvSchemes", "w") as f:
             f.write(fc.FV_SCHEMES)
         with open(f"{flow}/system/fvSolution", "w") as f:
@@ -109,14 +97,4 @@ mergePatchPairs ();
         rc, _ = fc.cpuRun(["blockMesh"], flow, "log.blockMesh")
         if rc != 0:
             raise RuntimeError(f"{flow}: blockMesh failed")
-        with open(f"{flow}/0/U", "w") as f:
-            f.write(fc.header("volVectorField", "0", "U"))
-            f.write(f"dimensions [0 1 -1 0 0 0 0];\ninternalField nonuniform List<vector>\n{n*n}\n(\n")
-            for j in range(n):
-                y = -1 + (j + 0.5)*h
-                f.write(f"({1 - y*y!r} 0 0)\n"*n)
-            f.write(");\nboundaryField\n{\n"
-                    "    top { type fixedValue; value uniform (0 0 0); }\n"
-                    "    bottom { type fixedValue; value uniform (0 0 0); }\n"
-                    "    left { type cyclic; }\n    right { type cyclic; }\n"
-                    "    frontAndBack { type empty; }\n}\n")
+        setup.velocity(n, flow)
