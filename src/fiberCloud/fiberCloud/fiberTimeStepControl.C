@@ -12,17 +12,19 @@
 
 namespace
 {
-    Foam::scalar positiveCoeff
+    // A limit of adjustTimeStepCoeffs (optional, > 0)
+    Foam::scalar limit
     (
-        const Foam::dictionary& d,
+        const Foam::dictionary& cloudDict,
         const char* key,
         const Foam::scalar deflt
     )
     {
-        return d.getCheckOrDefault<Foam::scalar>
-        (
-            key, deflt, Foam::scalarMinMax(Foam::VSMALL, Foam::GREAT)
-        );
+        return cloudDict.subOrEmptyDict("adjustTimeStepCoeffs")
+            .getCheckOrDefault<Foam::scalar>
+            (
+                key, deflt, Foam::scalarMinMax(Foam::VSMALL, Foam::GREAT)
+            );
     }
 }
 
@@ -31,31 +33,11 @@ Foam::fiberTimeStepControl::fiberTimeStepControl(const dictionary& cloudDict)
 :
     active_(false),
     contacts_(false),
-    maxStrain_
-    (
-        positiveCoeff(cloudDict.subOrEmptyDict("adjustTimeStepCoeffs"),
-            "maxStrain", 0.01)
-    ),
-    maxRotation_
-    (
-        positiveCoeff(cloudDict.subOrEmptyDict("adjustTimeStepCoeffs"),
-            "maxRotation", 0.005)
-    ),
-    maxHingeChange_
-    (
-        positiveCoeff(cloudDict.subOrEmptyDict("adjustTimeStepCoeffs"),
-            "maxHingeAngleChange", 0.005)
-    ),
-    maxDisplacement_
-    (
-        positiveCoeff(cloudDict.subOrEmptyDict("adjustTimeStepCoeffs"),
-            "maxDisplacement", 0.1)
-    ),
-    maxContactLoad_
-    (
-        positiveCoeff(cloudDict.subOrEmptyDict("adjustTimeStepCoeffs"),
-            "maxContactLoad", 0.5)
-    ),
+    maxStrain_(limit(cloudDict, "maxStrain", 0.01)),
+    maxRotation_(limit(cloudDict, "maxRotation", 0.005)),
+    maxHingeChange_(limit(cloudDict, "maxHingeAngleChange", 0.005)),
+    maxDisplacement_(limit(cloudDict, "maxDisplacement", 0.1)),
+    maxContactLoad_(limit(cloudDict, "maxContactLoad", 0.5)),
     rate_(0),
     rotation_(0),
     hingeChange_(0),
