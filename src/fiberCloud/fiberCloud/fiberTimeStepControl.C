@@ -13,7 +13,7 @@
 namespace
 {
     // A limit of adjustTimeStepCoeffs (optional, > 0)
-    Foam::scalar limit
+    Foam::scalar stepLimit
     (
         const Foam::dictionary& cloudDict,
         const char* key,
@@ -33,11 +33,11 @@ Foam::fiberTimeStepControl::fiberTimeStepControl(const dictionary& cloudDict)
 :
     active_(false),
     contacts_(false),
-    maxStrain_(limit(cloudDict, "maxStrain", 0.01)),
-    maxRotation_(limit(cloudDict, "maxRotation", 0.005)),
-    maxHingeChange_(limit(cloudDict, "maxHingeAngleChange", 0.005)),
-    maxDisplacement_(limit(cloudDict, "maxDisplacement", 0.1)),
-    maxContactLoad_(limit(cloudDict, "maxContactLoad", 0.5)),
+    maxStrain_(stepLimit(cloudDict, "maxStrain", 0.01)),
+    maxRotation_(stepLimit(cloudDict, "maxRotation", 0.005)),
+    maxHingeChange_(stepLimit(cloudDict, "maxHingeAngleChange", 0.005)),
+    maxDisplacement_(stepLimit(cloudDict, "maxDisplacement", 0.1)),
+    maxContactLoad_(stepLimit(cloudDict, "maxContactLoad", 0.5)),
     rate_(0),
     rotation_(0),
     hingeChange_(0),
