@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -105,19 +106,69 @@ void fiberGrowPacker::build(const double s, const double skinLength)
         h = std::cbrt(vol/maxCells);
     }
     int nc[3];
+    double hc[3];
     for (int i = 0; i < 3; ++i)
     {
-        nc[i] = std::max(1, int(std::ceil(span[i]/h)));
+        if (periodic_[i])
+        {
+            // Whole cells over the period (class description)
+            if (span[i] < 2*h)
+            {
+                throw std::runtime_error
+                (
+                    "packing grow: a periodic extent is shorter than twice"
+                    " the pair grid's edge"
+                );
+            }
+            nc[i] = std::max(1, int(std::floor(span[i]/h)));
+            hc[i] = span[i]/nc[i];
+        }
+        else
+        {
+            nc[i] = std::max(1, int(std::ceil(span[i]/h)));
+            hc[i] = h;
+        }
     }
     const auto cellOf = [&](const Vector3& x)
     {
         int ijk[3];
         for (int i = 0; i < 3; ++i)
         {
-            const int k = int(std::floor((x[i] - lo_[i])/h));
+            int k = int(std::floor((x[i] - lo_[i])/hc[i]));
+            if (periodic_[i])
+            {
+                k = ((k % nc[i]) + nc[i]) % nc[i];
+            }
             ijk[i] = std::min(std::max(k, 0), nc[i] - 1);
         }
         return (ijk[0]*nc[1] + ijk[1])*nc[2] + ijk[2];
+    };
+    // The stencil's cells along axis d around m (wrapped, each once)
+    const auto stencil = [&](const int d, const int m, int out[3])
+    {
+        int n = 0;
+        for (int o = -1; o <= 1; ++o)
+        {
+            int k = m + o;
+            if (periodic_[d])
+            {
+                k = ((k % nc[d]) + nc[d]) % nc[d];
+            }
+            else if (k < 0 || k >= nc[d])
+            {
+                continue;
+            }
+            bool seen = false;
+            for (int q = 0; q < n; ++q)
+            {
+                seen = seen || out[q] == k;
+            }
+            if (!seen)
+            {
+                out[n++] = k;
+            }
+        }
+        return n;
     };
 
     // The pieces: centre, half length, fiber
@@ -166,13 +217,17 @@ void fiberGrowPacker::build(const double s, const double skinLength)
         const int iq = cq/(nc[1]*nc[2]);
         const int jq = (cq/nc[2]) % nc[1];
         const int kq = cq % nc[2];
-        for (int i = std::max(iq - 1, 0); i <= std::min(iq + 1, nc[0] - 1); ++i)
+        int si[3], sj[3], sk[3];
+        const int ni = stencil(0, iq, si);
+        const int nj = stencil(1, jq, sj);
+        const int nk = stencil(2, kq, sk);
+        for (int ii = 0; ii < ni; ++ii)
         {
-            for (int j = std::max(jq - 1, 0); j <= std::min(jq + 1, nc[1] - 1); ++j)
+            for (int jj = 0; jj < nj; ++jj)
             {
-                for (int k = std::max(kq - 1, 0); k <= std::min(kq + 1, nc[2] - 1); ++k)
+                for (int kk = 0; kk < nk; ++kk)
                 {
-                    const int cell = (i*nc[1] + j)*nc[2] + k;
+                    const int cell = (si[ii]*nc[1] + sj[jj])*nc[2] + sk[kk];
                     for (int o = start[cell]; o < start[cell + 1]; ++o)
                     {
                         const int orr = sorted[o];
@@ -184,16 +239,15 @@ void fiberGrowPacker::build(const double s, const double skinLength)
                         const double cut =
                             s*1.01*(a_[q.fiber] + a_[r.fiber]) + skinLength;
                         const double reach = q.half + r.half + cut;
-                        if ((q.x - r.x).squaredNorm() >= reach*reach)
+                        const Vector3 sh(imageShift(q.x, r.x));
+                        if ((q.x - r.x - sh).squaredNorm() >= reach*reach)
                         {
                             continue;
                         }
+                        fiberCore::Segment B(pieceAxis(orr));
+                        B.x0 += sh;
                         const fiberCore::ClosestPoints cp =
-                            fiberCore::closestPoints
-                            (
-                                pieceAxis(int(oq)),
-                                pieceAxis(orr)
-                            );
+                            fiberCore::closestPoints(pieceAxis(int(oq)), B);
                         if (cp.G.squaredNorm() < cut*cut)
                         {
                             pairs_.emplace_back(int(oq), orr);
@@ -232,7 +286,10 @@ double fiberGrowPacker::forces
         const int j = pieceFiber_[ij.second];
         const double sigma = inflate*s*(a_[i] + a_[j]);
         const fiberCore::Segment A(pieceAxis(ij.first));
-        const fiberCore::Segment B(pieceAxis(ij.second));
+        fiberCore::Segment B(pieceAxis(ij.second));
+        // (periodic: the image of B nearest to A, by the piece centres)
+        const Vector3 sh(imageShift(A.centre(), B.centre()));
+        B.x0 += sh;
         const fiberCore::ClosestPoints cp = fiberCore::closestPoints(A, B);
         const double r2 = cp.G.squaredNorm();
         if (r2 >= sigma*sigma)
@@ -260,7 +317,7 @@ double fiberGrowPacker::forces
         F[i] += f;
         F[j] -= f;
         T[i] += (A.at(cp.sA) - c[i]).cross(f);
-        T[j] -= (B.at(cp.sB) - c[j]).cross(f);
+        T[j] -= (B.at(cp.sB) - sh - c[j]).cross(f);
         E += 0.5*delta*delta;
         maxOverlap = std::max(maxOverlap, delta/sigma);
     }

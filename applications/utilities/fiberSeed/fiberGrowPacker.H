@@ -49,6 +49,13 @@ Description
 
     The result depends only on the input and the arithmetic order, which
     is fixed (serial loops): the same input gives the same packing.
+    Periodic axes (setPeriodic; period hi - lo): the pieces are binned by
+    their centres wrapped into [lo, hi), the grid's cells divide the
+    period, the stencil wraps (each cell once), and every pair is taken in
+    the minimum image of its piece centres, recomputed at each force
+    evaluation (the period must exceed twice the grid edge, so that image
+    is unique within the list's range). The centres are not wrapped
+    during the run; the caller wraps them (seedRegion::wrap).
 
 Usage
     fiberGrowPacker packer(L, a, lo, hi);   // lo, hi: the region's bounds
@@ -63,6 +70,7 @@ Usage
 #include "geometry/ClosestPoints.H"
 
 #include <functional>
+#include <cmath>
 #include <vector>
 
 class fiberGrowPacker
@@ -163,6 +171,24 @@ private:
     Vector3 lo_;
     Vector3 hi_;
 
+    //- Periodic axes (period hi_ - lo_)
+    bool periodic_[3] = {false, false, false};
+
+    //- The shift that brings y to its image nearest to x
+    Vector3 imageShift(const Vector3& x, const Vector3& y) const
+    {
+        Vector3 s(Vector3::Zero());
+        for (int i = 0; i < 3; ++i)
+        {
+            if (periodic_[i])
+            {
+                const double P = hi_[i] - lo_[i];
+                s[i] = P*std::round((x[i] - y[i])/P);
+            }
+        }
+        return s;
+    }
+
     //- Axis pieces (length <= 2 d_max): fiber, centre offset along the
     //  axis, half length
     std::vector<int> pieceFiber_;
@@ -224,6 +250,15 @@ public:
         const wall& walls,
         const logger& log
     );
+
+    //- Make the axes with periodic[i] periodic (period hi - lo)
+    void setPeriodic(const bool periodic[3])
+    {
+        for (int i = 0; i < 3; ++i)
+        {
+            periodic_[i] = periodic[i];
+        }
+    }
 
     //- Number of pairs in the current list
     size_t nPairs() const

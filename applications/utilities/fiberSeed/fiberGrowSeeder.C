@@ -74,7 +74,7 @@ fiberGrowPacker::settings Foam::fiberGrowSeeder::readSettings
 void Foam::fiberGrowSeeder::placeThin(seedRandom& rng)
 {
     // The grid of the overlap test of the start (that of rsa)
-    fiberPacker rsa(region_.bounds(), fibers_.L, fibers_.a);
+    fiberPacker rsa(region_.bounds(), fibers_.L, fibers_.a, region_.periodic());
     Info<< "Overlap grid " << rsa.nCells() << " cells" << nl;
     for (label f = 0; f < fibers_.size(); ++f)
     {
@@ -202,6 +202,10 @@ double Foam::fiberGrowSeeder::boxWall
         Vector3 push(Vector3::Zero());
         for (direction i = 0; i < 3; ++i)
         {
+            if (region_.periodic()[i])
+            {
+                continue;
+            }
             push[i] =
                 std::max(0.0, lo[i] + r - x[i])
               - std::max(0.0, x[i] - (hi[i] - r));
@@ -384,6 +388,9 @@ void Foam::fiberGrowSeeder::place(seedRandom& rng)
     const std::vector<double> a(fibers_.a.begin(), fibers_.a.end());
     const boundBox& bb = region_.bounds();
     fiberGrowPacker packer(L, a, toEigen(bb.min()), toEigen(bb.max()));
+    const bool periodic[3] =
+        {region_.periodic()[0], region_.periodic()[1], region_.periodic()[2]};
+    packer.setPeriodic(periodic);
     for (label f = 0; f < fibers_.size(); ++f)
     {
         packer.c[f] = toEigen(fibers_.centre[f]);
@@ -393,7 +400,32 @@ void Foam::fiberGrowSeeder::place(seedRandom& rng)
     Info<< "    grow from radius scale " << set_.s0 << " (volume fraction "
         << fractionAt(set_.s0) << "; " << nRedrawn_ << " directions"
         << " redrawn after " << set_.directionTries << " trials)" << endl;
-    const fiberGrowPacker::result r = packer.run
+    fiberGrowPacker::result r;
+    try
+    {
+        r = run(packer);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << e.what() << nl << "Nothing was written." << exit(FatalError);
+    }
+    nSweeps_ = r.sweeps;
+    checkDone(r);
+    takePositions(packer);
+
+    Info<< "    grown in " << r.sweeps << " sweeps, " << r.steps
+        << " growth steps, " << r.builds << " pair-list builds; largest"
+        << " overlap " << r.maxOverlap << " of the inflated contact" << endl;
+}
+
+
+fiberGrowPacker::result Foam::fiberGrowSeeder::run
+(
+    fiberGrowPacker& packer
+) const
+{
+    return packer.run
     (
         set_,
         [this]
@@ -414,13 +446,6 @@ void Foam::fiberGrowSeeder::place(seedRandom& rng)
             log(r, s, g, n);
         }
     );
-    nSweeps_ = r.sweeps;
-    checkDone(r);
-    takePositions(packer);
-
-    Info<< "    grown in " << r.sweeps << " sweeps, " << r.steps
-        << " growth steps, " << r.builds << " pair-list builds; largest"
-        << " overlap " << r.maxOverlap << " of the inflated contact" << endl;
 }
 
 

@@ -133,6 +133,10 @@ class fiberGrowSeeder
     //  the region or the mesh
     void takePositions(const fiberGrowPacker& packer);
 
+    //- The packer's run with this seeder's constraint, support, walls
+    //  and log
+    fiberGrowPacker::result run(fiberGrowPacker& packer) const;
+
 
 public:
 

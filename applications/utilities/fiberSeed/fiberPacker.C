@@ -26,12 +26,13 @@ Foam::fiberPacker::fiberPacker
 (
     const boundBox& bounds,
     const scalarList& L,
-    const scalarList& a
+    const scalarList& a,
+    const FixedList<bool, 3>& periodic
 )
 :
     first_(L.size() + 1, 0),
     origin_(bounds.min()),
-    h_(0)
+    period_(toEigen(bounds.span()))
 {
     scalar aMax = 0;
     for (const scalar ai : a)
@@ -65,15 +66,35 @@ Foam::fiberPacker::fiberPacker
     }
 
     const vector span(bounds.span());
-    h_ = 6.5*aMax;
+    scalar h = 6.5*aMax;
     const scalar vol = span.x()*span.y()*span.z();
-    if (vol/(h_*h_*h_) > maxCells)
+    if (vol/(h*h*h) > maxCells)
     {
-        h_ = std::cbrt(vol/maxCells);
+        h = std::cbrt(vol/maxCells);
     }
     for (direction i = 0; i < 3; ++i)
     {
-        n_[i] = std::max(1, int(std::ceil(span[i]/h_)));
+        periodic_[i] = periodic[i];
+        if (periodic_[i])
+        {
+            // Whole cells of edge >= h over the period; the minimum image
+            // is unique when the period exceeds twice the largest centre
+            // distance of a pair in range (<= h: class description)
+            if (span[i] < 2*h)
+            {
+                FatalErrorInFunction
+                    << "periodic axis " << label(i) << ": the period "
+                    << span[i] << " m is shorter than 13 fiber radii ("
+                    << 2*h << " m)" << exit(FatalError);
+            }
+            n_[i] = std::max(1, int(std::floor(span[i]/h)));
+            h_[i] = span[i]/n_[i];
+        }
+        else
+        {
+            n_[i] = std::max(1, int(std::ceil(span[i]/h)));
+            h_[i] = h;
+        }
     }
     cells_.resize(size_t(n_[0])*n_[1]*n_[2]);
 }
@@ -89,7 +110,11 @@ void Foam::fiberPacker::cellIndex
 {
     for (direction i = 0; i < 3; ++i)
     {
-        const int k = int(std::floor((x[i] - origin_[i])/h_));
+        int k = int(std::floor((x[i] - origin_[i])/h_[i]));
+        if (periodic_[i])
+        {
+            k = ((k % n_[i]) + n_[i]) % n_[i];
+        }
         ijk[i] = std::min(std::max(k, 0), n_[i] - 1);
     }
 }
@@ -141,13 +166,20 @@ Foam::scalar Foam::fiberPacker::minRatio
         const bool walked = forEachNear(q->c, [&](const piece& r)
         {
             const double reach = q->reach + r.reach;
-            if (r.fiber == f || (q->c - r.c).squaredNorm() >= reach*reach)
+            const fiberCore::Vector3 sh(imageShift(q->c, r.c));
+            if
+            (
+                r.fiber == f
+             || (q->c - r.c - sh).squaredNorm() >= reach*reach
+            )
             {
                 return true;
             }
             const double contact = q->seg.a + r.seg.a;
+            fiberCore::Segment rs(r.seg);
+            rs.x0 += sh;
             const fiberCore::ClosestPoints cp =
-                fiberCore::closestPoints(q->seg, r.seg);
+                fiberCore::closestPoints(q->seg, rs);
             const double d2 = cp.G.squaredNorm();
             if (d2 < sqr(ratio*contact))
             {
@@ -204,12 +236,19 @@ Foam::scalar Foam::fiberPacker::overlap
         {
             const double contact = inflate*(q.seg.a + r.seg.a);
             const double reach = 0.5*(q.seg.l + r.seg.l) + contact;
-            if (r.fiber == f || (q.c - r.c).squaredNorm() >= reach*reach)
+            const fiberCore::Vector3 sh(imageShift(q.c, r.c));
+            if
+            (
+                r.fiber == f
+             || (q.c - r.c - sh).squaredNorm() >= reach*reach
+            )
             {
                 return true;
             }
+            fiberCore::Segment rs(r.seg);
+            rs.x0 += sh;
             const fiberCore::ClosestPoints cp =
-                fiberCore::closestPoints(q.seg, r.seg);
+                fiberCore::closestPoints(q.seg, rs);
             const double dist = cp.G.norm();
             if (dist >= contact)
             {

@@ -23,6 +23,14 @@ Description
     the pieces of fiber f have fixed indices; fibers can be removed and
     inserted again (the relaxation moves of fiberSeed).
 
+    Periodic axes (a periodic box, seedRegion): the pieces are binned by
+    their centres wrapped into the box, the grid's cells along the axis
+    divide the period exactly (at least the edge above), the stencil wraps
+    around (each cell visited once also when there are fewer than 3
+    cells), and a placed piece is compared in its minimum image relative
+    to the trial piece (the period exceeds twice the reach of two pieces
+    plus the cut-off, so that image is the only one in range).
+
 Usage
     fiberPacker packer(bounds, L, a);
     if (packer.fits(f, c, p)) { packer.insert(f, c, p); }
@@ -35,6 +43,8 @@ Usage
 #include "boundBox.H"
 #include "scalarList.H"
 #include "labelVector.H"
+#include "FixedList.H"
+#include <cmath>
 #include "geometry/ClosestPoints.H"
 
 #include <algorithm>
@@ -62,16 +72,39 @@ class fiberPacker
 
     std::vector<piece> pieces_;
 
-    //- Grid
+    //- Grid: origin, cell edge and cells per axis
     point origin_;
-    scalar h_;
+    scalar h_[3];
     int n_[3];
+
+    //- Periodic axes and their periods (the bounds' extents)
+    bool periodic_[3];
+    fiberCore::Vector3 period_;
+
+    //- The shift that brings r's centre to its image nearest to x
+    fiberCore::Vector3 imageShift
+    (
+        const fiberCore::Vector3& x,
+        const fiberCore::Vector3& r
+    ) const
+    {
+        fiberCore::Vector3 s(fiberCore::Vector3::Zero());
+        for (int i = 0; i < 3; ++i)
+        {
+            if (periodic_[i])
+            {
+                s[i] = period_[i]*std::round((x[i] - r[i])/period_[i]);
+            }
+        }
+        return s;
+    }
     std::vector<std::vector<int>> cells_;
 
     //- Scratch for a trial fiber's pieces
     mutable std::vector<piece> trial_;
 
-    //- Grid indices of a point (clamped to the grid)
+    //- Grid indices of a point (clamped to the grid; wrapped on the
+    //  periodic axes)
     void cellIndex(const fiberCore::Vector3& x, int ijk[3]) const;
 
     //- Call visit(r) for each placed piece r in the 27 grid cells around
@@ -82,15 +115,44 @@ class fiberPacker
     {
         int ijk[3];
         cellIndex(x, ijk);
-        const int i1 = std::min(ijk[0] + 1, n_[0] - 1);
-        const int j1 = std::min(ijk[1] + 1, n_[1] - 1);
-        const int k1 = std::min(ijk[2] + 1, n_[2] - 1);
-        for (int i = std::max(ijk[0] - 1, 0); i <= i1; ++i)
+        // The stencil's cells per axis (wrapped on periodic axes, each
+        // once)
+        int idx[3][3];
+        int cnt[3];
+        for (int d = 0; d < 3; ++d)
         {
-            for (int j = std::max(ijk[1] - 1, 0); j <= j1; ++j)
+            cnt[d] = 0;
+            for (int o = -1; o <= 1; ++o)
             {
-                for (int k = std::max(ijk[2] - 1, 0); k <= k1; ++k)
+                int m = ijk[d] + o;
+                if (periodic_[d])
                 {
+                    m = ((m % n_[d]) + n_[d]) % n_[d];
+                }
+                else if (m < 0 || m >= n_[d])
+                {
+                    continue;
+                }
+                bool seen = false;
+                for (int q = 0; q < cnt[d]; ++q)
+                {
+                    seen = seen || idx[d][q] == m;
+                }
+                if (!seen)
+                {
+                    idx[d][cnt[d]++] = m;
+                }
+            }
+        }
+        for (int ii = 0; ii < cnt[0]; ++ii)
+        {
+            const int i = idx[0][ii];
+            for (int jj = 0; jj < cnt[1]; ++jj)
+            {
+                const int j = idx[1][jj];
+                for (int kk = 0; kk < cnt[2]; ++kk)
+                {
+                    const int k = idx[2][kk];
                     for (const int o : cells_[(size_t(i)*n_[1] + j)*n_[2] + k])
                     {
                         if (!visit(pieces_[o]))
@@ -126,12 +188,14 @@ class fiberPacker
 
 public:
 
-    //- The fibers' lengths and radii; the grid covers bounds
+    //- The fibers' lengths and radii; the grid covers bounds, periodic
+    //  along the axes given (period: the bounds' extent)
     fiberPacker
     (
         const boundBox& bounds,
         const scalarList& L,
-        const scalarList& a
+        const scalarList& a,
+        const FixedList<bool, 3>& periodic = FixedList<bool, 3>(false)
     );
 
     //- Whether fiber f (not placed) at c, p overlaps no placed fiber when

@@ -271,7 +271,12 @@ Foam::symmTensor Foam::fiberRandomSeeder::addToCloud
         const scalar l = L/fibers.nSeg[f];
         for (label k = 0; k < fibers.nSeg[f]; ++k)
         {
-            const point c(fibers.centre[f] + ((k + 0.5)*l - 0.5*L)*p);
+            // (periodic box: each centre wrapped into the box; the cloud
+            // rebuilds the chain from segment 0, fiberChainMap)
+            const point c
+            (
+                region_.wrap(fibers.centre[f] + ((k + 0.5)*l - 0.5*L)*p)
+            );
             if (!cloud.addSegment(c, f, k, p, l, 2*fibers.a[f]))
             {
                 FatalErrorInFunction

@@ -37,7 +37,7 @@ Foam::fiberRsaSeeder::fiberRsaSeeder
     orientation_(orientation),
     fibers_(fibers),
     set_(set),
-    packer_(region.bounds(), fibers.L, fibers.a),
+    packer_(region.bounds(), fibers.L, fibers.a, region.periodic()),
     spacing_(0),
     latticeOrigin_(Zero),
     e1_(Zero),

@@ -7,6 +7,7 @@
 #include "volMesh.H"
 #include "OStringStream.H"
 #include "MinMax.H"
+#include "periodicShifts.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -35,7 +36,8 @@ Foam::seedRegion::seedRegion
     axis_(0, 0, 1),
     height_(0),
     radius_(0),
-    volume_(0)
+    volume_(0),
+    periodic_(false)
 {
     const dictionary& dict =
         parent.subDict(regionTypeNames[type_] + "Coeffs");
@@ -54,6 +56,22 @@ Foam::seedRegion::seedRegion
             }
             bb_ = boundBox(lo, hi);
             volume_ = bb_.volume();
+            if (dict.found("periodic"))
+            {
+                for (const word& ax : dict.get<wordList>("periodic"))
+                {
+                    const label i =
+                        (ax == "x") ? 0 : (ax == "y") ? 1 : (ax == "z") ? 2 : -1;
+                    if (i < 0)
+                    {
+                        FatalIOErrorInFunction(dict)
+                            << "periodic: unknown axis '" << ax
+                            << "' (valid: x y z)" << nl << exit(FatalIOError);
+                    }
+                    periodic_[i] = true;
+                }
+                checkPeriodic(dict);
+            }
             break;
         }
         case regionType::cylinder:
@@ -120,8 +138,69 @@ Foam::seedRegion::seedRegion
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-bool Foam::seedRegion::insideCells(const point& x) const
+void Foam::seedRegion::checkPeriodic(const dictionary& dict) const
 {
+    // The cloud maps a point beyond a cyclic by the pair's separation: the
+    // box's period must be that separation
+    const List<periodicTransform> T(periodicTransforms(mesh_));
+    const vector span(bb_.span());
+    for (direction i = 0; i < 3; ++i)
+    {
+        if (!periodic_[i])
+        {
+            continue;
+        }
+        bool found = false;
+        for (const periodicTransform& t : T)
+        {
+            vector e(Zero);
+            e[i] = span[i];
+            found = found
+             || (!t.rotates && mag(mag(t.s) - span[i]) <= 1e-9*span[i]
+                 && mag(cmptMag(t.s) - e) <= 1e-9*span[i]);
+        }
+        if (!found)
+        {
+            OStringStream shifts;
+            for (const periodicTransform& t : T)
+            {
+                shifts << " " << t;
+            }
+            FatalIOErrorInFunction(dict)
+                << "periodic: axis " << label(i) << " of the box (extent "
+                << span[i] << " m) is not a translational cyclic pair of"
+                << " the mesh of that separation; the mesh's periodic"
+                << " transforms:" << shifts.str().c_str() << nl
+                << "Give min and max at the cyclic patches (the mesh's"
+                << " bounds are " << mesh_.bounds() << ")." << nl
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+Foam::point Foam::seedRegion::wrap(const point& x) const
+{
+    point y(x);
+    for (direction i = 0; i < 3; ++i)
+    {
+        if (periodic_[i])
+        {
+            const scalar P = bb_.max()[i] - bb_.min()[i];
+            y[i] -= P*std::floor((y[i] - bb_.min()[i])/P);
+            if (y[i] >= bb_.max()[i])
+            {
+                y[i] -= P;
+            }
+        }
+    }
+    return y;
+}
+
+
+bool Foam::seedRegion::insideCells(const point& xIn) const
+{
+    const point x(wrap(xIn));
     const label celli = mesh_.findCell(x);
     if (celli < 0)
     {
@@ -275,7 +354,8 @@ bool Foam::seedRegion::sampleCentre
     const scalar shrinkA = (type_ == regionType::box) ? a : 0;
     for (direction i = 0; i < 3; ++i)
     {
-        const scalar s = shrinkA + 0.5*L*mag(p[i]);
+        // (a periodic axis: the whole extent)
+        const scalar s = periodic_[i] ? 0 : shrinkA + 0.5*L*mag(p[i]);
         const scalar lo = bb_.min()[i] + s;
         const scalar hi = bb_.max()[i] - s;
         if (hi < lo)
@@ -306,7 +386,11 @@ bool Foam::seedRegion::contains
             {
                 for (direction i = 0; i < 3; ++i)
                 {
-                    if (x[i] < bb_.min()[i] + a || x[i] > bb_.max()[i] - a)
+                    if
+                    (
+                        !periodic_[i]
+                     && (x[i] < bb_.min()[i] + a || x[i] > bb_.max()[i] - a)
+                    )
                     {
                         return false;
                     }
@@ -392,6 +476,17 @@ Foam::string Foam::seedRegion::describe() const
     {
         case regionType::box:
             os  << " " << bb_.min() << " to " << bb_.max();
+            if (anyPeriodic())
+            {
+                os  << ", periodic in";
+                for (direction i = 0; i < 3; ++i)
+                {
+                    if (periodic_[i])
+                    {
+                        os  << " " << "xyz"[i];
+                    }
+                }
+            }
             break;
         case regionType::cylinder:
             os  << " from " << p1_ << " to " << (p1_ + height_*axis_)

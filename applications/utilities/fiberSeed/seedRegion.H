@@ -41,10 +41,22 @@ Description
     free; the cylinder draws uniformly in the cylinder shrunk by a and
     along the axis by a + (L/2)|p.axis|.
 
+    Periodic box (boxCoeffs/periodic, a list of axes such as (x z)): along
+    a periodic axis the box must span a translational cyclic pair of the
+    mesh exactly (its separation equals the box's extent along that axis,
+    else a FatalIOError). Along it, a fiber may cross the box faces: the
+    containment and the centre's sampling ignore that axis (centres
+    uniform over the whole extent), the mesh test wraps every point into
+    the box (wrap()), and the packings see the images (fiberPacker,
+    fiberGrowPacker). fiberSeed writes each segment at its centre wrapped
+    into the box; the cloud rebuilds the chain from its first segment, so
+    the fiber is continuous (fiberChainMap).
+
 Usage
     \verbatim
     method          box;
     boxCoeffs       { min (0 0 0); max (1e-3 1e-3 1e-3); }
+    // boxCoeffs    { min (0 0 0); max (1e-3 1e-3 1e-3); periodic (x z); }
 
     method          cylinder;
     cylinderCoeffs  { p1 (0 0 0); p2 (0 0 1e-3); radius 5e-4; }
@@ -95,6 +107,13 @@ private:
 
     scalar volume_;
 
+    //- box: the periodic axes (boxCoeffs/periodic)
+    FixedList<bool, 3> periodic_;
+
+    //- FatalIOError unless each periodic axis is a translational cyclic
+    //  pair of the mesh of the box's extent
+    void checkPeriodic(const dictionary& dict) const;
+
     //- A point inside a cell of the mesh (and of the zone)
     bool insideCells(const point& x) const;
 
@@ -128,6 +147,21 @@ public:
     {
         return volume_;
     }
+
+    //- The periodic axes (box only; all false otherwise)
+    const FixedList<bool, 3>& periodic() const
+    {
+        return periodic_;
+    }
+
+    //- Any axis periodic
+    bool anyPeriodic() const
+    {
+        return periodic_[0] || periodic_[1] || periodic_[2];
+    }
+
+    //- x mapped into [min, max) along the periodic axes
+    point wrap(const point& x) const;
 
     //- cylinder: start, unit axis, length, radius
     const point& cylinderStart() const
