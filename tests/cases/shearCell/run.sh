@@ -1,0 +1,24 @@
+#!/bin/bash
+# The shear cell at 16 % (tutorials/shearCell, a cell of half the side: 94
+# fibers of 4 segments, periodic in x and z, walls in y, contacts and
+# friction): periodic seeding, no wall crossing, segments and length
+# conserved, psi(phi) wider than the exact Jeffery orbits of the same
+# initial orientations beyond the sampling error (check.py derives it).
+. "$(dirname "$0")/../caseFunctions.sh" "$1"
+
+requireTools blockMesh fiberSeed fiberFoam
+tutorial="$testDir/../../../tutorials/shearCell"
+rm -rf "$runDir" && mkdir -p "$runDir"
+cd "$runDir" || fail "no run directory"
+"$PYTHON" "$tutorial/shearCell.py" cell --fraction 0.16 --scale 0.5 \
+    --nSegments 4 --strain 6 --gdotDt 5e-4 --writeStrain 0.5 \
+    --orientationStrain 0.1 > log.shearCell || fail "shearCell.py"
+cd cell || fail "no case"
+runStep blockMesh
+runStep fiberSeed
+runStep fiberFoam
+cd "$runDir" || fail "no run directory"
+"$PYTHON" "$tutorial/shearCellPost.py" cell --window 3 6 --noPlots \
+    > log.shearCellPost 2>&1 || { cat log.shearCellPost; fail "shearCellPost.py"; }
+"$PYTHON" "$testDir/check.py" "$runDir" || fail "check.py"
+echo "shearCell: passed"
