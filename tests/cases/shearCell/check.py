@@ -23,7 +23,6 @@ CSVs of tutorials/shearCell/shearCellPost.py and the written clouds:
    interactions (and the walls)."""
 import json
 import os
-import re
 import sys
 
 import numpy as np
