@@ -192,6 +192,20 @@ wall {{ model wallPlanes; }}
 logInterval         {writeEvery};
 orientationInterval {orientEvery};
 """)
+    # fiberFitCI: the whole cell as one control volume (the pathline from
+    # the fibers' centroid, y ~ 0, barely moves; radius 1 m takes every
+    # fiber at every write), closure-free Folgar-Tucker
+    write(f"{c}/system/fiberFitCIDict", "system", "fiberFitCIDict", f"""
+closure         closureFree;
+CImax           0.1;
+deltaT          {min(dt, 0.01)!r};
+minFibers       3;
+closureFreeCoeffs {{ replicas 32; seed 1; }}
+controlVolumes
+{{
+    cell {{ type box; min (-1 -1 -1); max (1 1 1); radius 1; stopOnExit false; }}
+}}
+""")
     print(f"shearCell: fraction {a.fraction}, cell {lx:.5g} x {ly:.5g} x "
           f"{lz:.5g} m, {nFibers} fibers (capsule volume fraction "
           f"{nFibers*fiberVolume()/(lx*ly*lz):.4f}), {nSteps} steps of "
