@@ -3,7 +3,9 @@
 # fibers of 4 segments, periodic in x and z, walls in y, contacts and
 # friction): periodic seeding, no wall crossing, segments and length
 # conserved, psi(phi) wider than the exact Jeffery orbits of the same
-# initial orientations beyond the sampling error (check.py derives it).
+# initial orientations beyond the sampling error (check.py derives it);
+# and a pair in contact only through the diagonal image of the two cyclic
+# pairs (diagonal.py).
 . "$(dirname "$0")/../caseFunctions.sh" "$1"
 
 requireTools blockMesh fiberSeed fiberFoam
@@ -18,6 +20,16 @@ runStep blockMesh
 runStep fiberSeed
 runStep fiberFoam
 cd "$runDir" || fail "no run directory"
+"$PYTHON" "$testDir/diagonal.py" write diagonal "$testDir/../fiberCases" \
+    || fail "diagonal.py write"
+(
+    cd diagonal || exit 1
+    runStep blockMesh
+    runStep fiberSeed
+    runStep fiberFoam
+) || fail "diagonal case"
+"$PYTHON" "$testDir/diagonal.py" check diagonal "$testDir/../fiberCases" \
+    || fail "diagonal.py check"
 "$PYTHON" "$tutorial/shearCellPost.py" cell --window 3 6 --noPlots \
     > log.shearCellPost 2>&1 || { cat log.shearCellPost; fail "shearCellPost.py"; }
 "$PYTHON" "$testDir/check.py" "$runDir" || fail "check.py"
