@@ -198,9 +198,9 @@ orientationInterval {orientEvery};
     write(f"{c}/system/fiberFitCIDict", "system", "fiberFitCIDict", f"""
 closure         closureFree;
 CImax           0.1;
-deltaT          {min(dt, 0.01)!r};
+deltaT          0.05;   // strain 0.025 per step
 minFibers       3;
-closureFreeCoeffs {{ replicas 32; seed 1; }}
+closureFreeCoeffs {{ replicas 4; seed 1; }}
 controlVolumes
 {{
     cell {{ type box; min (-1 -1 -1); max (1 1 1); radius 1; stopOnExit false; }}

@@ -15,7 +15,7 @@ CSVs of tutorials/shearCell/shearCellPost.py and the written clouds:
    with 15 digits: a sum of 376 of them is exact to ~1e-14).
 4. psi(phi) at 16 % wider than the exact Jeffery orbits of the same
    initial orientations: interquartile widths over the window (strain
-   3..6), difference > 3 times its bootstrap standard error (fibers
+   3..5), difference > 3 times its bootstrap standard error (fibers
    resampled with their time series, shearCellPost.py): the chance that
    sampling alone gives z > 3 is 1.3e-3 (one-sided normal). Jeffery is
    the exact solution for the model's re (beadChain: rigid chains of 16

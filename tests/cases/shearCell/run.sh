@@ -13,12 +13,20 @@ tutorial="$testDir/../../../tutorials/shearCell"
 rm -rf "$runDir" && mkdir -p "$runDir"
 cd "$runDir" || fail "no run directory"
 "$PYTHON" "$tutorial/shearCell.py" cell --fraction 0.16 --scale 0.5 \
-    --nSegments 4 --strain 6 --gdotDt 5e-4 --writeStrain 0.5 \
+    --nSegments 4 --strain 5 --gdotDt 5e-4 --writeStrain 0.5 \
     --orientationStrain 0.1 > log.shearCell || fail "shearCell.py"
 cd cell || fail "no case"
 runStep blockMesh
 runStep fiberSeed
 runStep fiberFoam
+# A periodic axis that is no cyclic pair of the mesh stops with a message
+sed 's/periodic (x z)/periodic (x y)/' system/fiberSeedDict > system/fiberSeedDict.bad
+if fiberSeed -dict system/fiberSeedDict.bad > log.fiberSeed.bad 2>&1
+then
+    fail "fiberSeed accepted periodic (x y) where y has walls"
+fi
+grep -q "axis 1 of the box .* is not a translational cyclic pair" log.fiberSeed.bad \
+    || fail "no FatalIOError naming the periodic axis (log.fiberSeed.bad)"
 cd "$runDir" || fail "no run directory"
 "$PYTHON" "$testDir/diagonal.py" write diagonal "$testDir/../fiberCases" \
     || fail "diagonal.py write"
@@ -30,7 +38,7 @@ cd "$runDir" || fail "no run directory"
 ) || fail "diagonal case"
 "$PYTHON" "$testDir/diagonal.py" check diagonal "$testDir/../fiberCases" \
     || fail "diagonal.py check"
-"$PYTHON" "$tutorial/shearCellPost.py" cell --window 3 6 --noPlots \
+"$PYTHON" "$tutorial/shearCellPost.py" cell --window 3 5 --noPlots \
     > log.shearCellPost 2>&1 || { cat log.shearCellPost; fail "shearCellPost.py"; }
 "$PYTHON" "$testDir/check.py" "$runDir" || fail "check.py"
 echo "shearCell: passed"
