@@ -12,7 +12,9 @@ CSVs of tutorials/shearCell/shearCellPost.py and the written clouds:
    |y| <= Ly/2 and no segment is parked (status 0).
 3. Segment count and total length conserved: the count equal at every
    write, the total length to 1e-12 relative (the lengths are written
-   with 15 digits: a sum of 376 of them is exact to ~1e-14).
+   with 15 digits: a sum of 376 of them is exact to ~1e-14), and every
+   chain closed (consecutive hinges meet, modulo the periods) at the
+   first and last writes.
 4. psi(phi) at 16 % wider than the exact Jeffery orbits of the same
    initial orientations: interquartile widths over the window (strain
    3..5), difference > 3 times its bootstrap standard error (fibers
@@ -75,6 +77,30 @@ n0, nMin, nMax = r["segments"]
 rel = r["lengthChange"]/r["length0"]
 print(f"conservation: segments {n0} ({nMin}..{nMax}), total length change "
       f"{rel:.3g} relative over {len(K)} writes")
+# The chains stay closed across the cyclic pairs: each segment's start
+# hinge is its predecessor's end, up to a period in x and z (the particles
+# sit in any image), at the first and the last write (1e-9 m: positions
+# carry 15 digits of ~1e-2 m, the rebuilt hinges sum 4 segments)
+span = hi - lo
+worstGap = 0.0
+for _, name in (writtenTimes(case)[0], writtenTimes(case)[-1]):
+    cw = f"{case}/{name}/lagrangian/fiberCloud"
+    fw = readField(f"{cw}/fiberId").astype(int)
+    sw = readField(f"{cw}/segmentIndex").astype(int)
+    xw = readField(f"{cw}/startHinge").reshape(-1, 3)
+    pw = readField(f"{cw}/direction").reshape(-1, 3)
+    lw = readField(f"{cw}/length")
+    for f in np.unique(fw):
+        k = np.where(fw == f)[0]
+        k = k[np.argsort(sw[k])]
+        gap = xw[k[1:]] - (xw[k[:-1]] + pw[k[:-1]]*lw[k[:-1]][:, None])
+        for ax in (0, 2):
+            gap[:, ax] -= span[ax]*np.round(gap[:, ax]/span[ax])
+        if len(gap):
+            worstGap = max(worstGap, float(np.abs(gap).max()))
+print(f"chains: largest hinge mismatch {worstGap:.3g} m (modulo the periods)")
+if not worstGap <= 1e-9:
+    failures.append(f"a chain is open by {worstGap} m")
 if not (n0 == nMin == nMax):
     failures.append("segment count changed")
 if not rel <= 1e-12:
