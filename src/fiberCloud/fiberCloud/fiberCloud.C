@@ -708,6 +708,7 @@ void Foam::fiberCloud::fiberStep(const scalar t0, const scalar dt)
     if (contacts_->active())
     {
         tp = profile_.start();
+        wall_->moveTo(t0);
         contactLoads();
         profile_.stop(fiberProfile::contacts, tp);
     }

@@ -7,6 +7,7 @@
 #include "integrate/Rotation.H"
 #include "bending/HingeLaw.H"
 #include "integrate/TimeIntegrator.H"
+#include "hydrodynamics/PassiveTracer.H"
 #include <algorithm>
 #include <stdexcept>
 
@@ -31,6 +32,7 @@ FiberStepper::FiberStepper
 {
     sys_.residualTol = settings.residualTol;
     sys_.planar = settings.planar;
+    passive_ = dynamic_cast<const PassiveTracer*>(&hydro) != nullptr;
     reserve(maxSegments);
 }
 
@@ -112,6 +114,10 @@ SolveStatus FiberStepper::solveAssembled
     const int N = fibers.nSegments(f);
     const int k0 = fibers.segBegin(f);
     const FiberMaterial& mat = fibers.material[f];
+    if (passive_)
+    {
+        return kinematicRates(N, parts, v, w);
+    }
 
     for (int i = 0; i < N; ++i)
     {
@@ -165,6 +171,32 @@ SolveStatus FiberStepper::solveAssembled
         w[i] = sys_.w[i];
     }
     return st;
+}
+
+
+SolveStatus FiberStepper::kinematicRates
+(
+    const int N,
+    const Parts& parts,
+    Vector3* v,
+    Vector3* w
+) const
+{
+    // Passive tracer: the flow part is the advection, every other part
+    // (bending, loads) is zero
+    if (parts.flow)
+    {
+        PassiveTracer::rates
+        (
+            sys_.p.data(), sys_.l.data(), N, samples_.data(), v, w
+        );
+    }
+    else
+    {
+        std::fill(v, v + N, Vector3::Zero());
+        std::fill(w, w + N, Vector3::Zero());
+    }
+    return SolveStatus();
 }
 
 

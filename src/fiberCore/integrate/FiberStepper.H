@@ -28,6 +28,9 @@ Description
     Explicit bending with AB2: the history is the full rate (second order).
     Explicit limits: Euler dt < 2/lambdaMax, AB2 1/lambdaMax
     (integrate/BendingStability.H).
+    A PassiveTracer model (hydrodynamics/PassiveTracer.H) takes the rates
+    from the advected hinges instead of a solve; loads and bending do not
+    act on it.
 
     The rates used (r_eff) are written to FiberSet::v/w (friction uses
     them); the AB2 history to vHist/wHist.
@@ -259,6 +262,13 @@ private:
     //- Flow part of the resistance of the assembled fiber
     std::vector<Vector3> fF_, fT_;
     double etaRef_ = 1;
+
+    //- The model is a PassiveTracer: kinematic rates, no solve
+    bool passive_ = false;
+
+    //- Rates of a passive tracer from the assembled samples
+    SolveStatus kinematicRates(int N, const Parts& parts, Vector3* v,
+        Vector3* w) const;
 
     void reserve(int N);
 

@@ -24,7 +24,7 @@ namespace
 {
     //- The analytic flows, for messages
     const char* const flows =
-        "(simpleShear planarExtension uniform rigidRotation)";
+        "(simpleShear planarExtension uniform rigidRotation squeeze)";
 
     fiberCore::Vector3 toEigen(const Foam::vector& v)
     {
@@ -50,6 +50,45 @@ Foam::word Foam::flowProviderModels::analytic::requiredKey
             << exit(FatalIOError);
     }
     return key;
+}
+
+
+void Foam::flowProviderModels::analytic::selectSqueeze(const scalar eta)
+{
+    // Dissertation 4.2: mould walls at z = +-h/2 close at a constant speed,
+    // h(t) = h0 - closingSpeed (t - startTime)
+    const scalar h0
+    (
+        checkedScalarEntry::get
+        (
+            coeffs_, requiredKey("squeeze", "h0", "the gap [m] at startTime"),
+            checkedScalarEntry::positive(),
+            "the gap between the mould walls [m] at startTime"
+        )
+    );
+    const scalar speed
+    (
+        checkedScalarEntry::get
+        (
+            coeffs_,
+            requiredKey
+            (
+                "squeeze", "closingSpeed", "-dh/dt [m/s], > 0 closes the gap"
+            ),
+            checkedScalarEntry::positive(),
+            "the mould closing speed -dh/dt [m/s]"
+        )
+    );
+    const scalar t0(coeffs_.getOrDefault<scalar>("startTime", 0));
+    const bool pre(coeffs_.getOrDefault<bool>("precompress", false));
+    // The core's h(t) = h0c + hdot t with h0c = h(0)
+    flow_.reset
+    (
+        new fiberCore::SqueezeFlow(h0 + speed*t0, -speed, eta, pre)
+    );
+    Info<< "        squeeze" << (pre ? " (precompress, eq. 39)" : " (eq. 40)")
+        << ", h0 " << h0 << " m at startTime " << t0 << " s, closingSpeed "
+        << speed << " m/s: the gap closes at time " << t0 + h0/speed;
 }
 
 
@@ -125,6 +164,10 @@ void Foam::flowProviderModels::analytic::selectFlow
         );
         Info<< "        rigidRotation, Omega " << Omega
             << " origin " << origin;
+    }
+    else if (flow == "squeeze")
+    {
+        selectSqueeze(eta);
     }
     else
     {

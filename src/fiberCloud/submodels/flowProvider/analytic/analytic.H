@@ -18,7 +18,17 @@ Description
         planarExtension | (rate x, -rate y, 0)     | rate
         uniform         | U                        | U
         rigidRotation   | Omega x (x - origin)     | Omega, origin (0 0 0)
+        squeeze         | (-x hdot/h, 0, z hdot/h) | h0, closingSpeed, startTime 0, precompress false
     \endtable
+
+    squeeze is the compression-molding flow of dissertation 4.2 (eq. 40):
+    mould walls at z = +-h(t)/2 closing at a constant speed,
+    h(t) = h0 - closingSpeed (t - startTime), hdot = -closingSpeed < 0;
+    the charge is held in y and fills the mould in x. precompress true
+    selects eq. 39, u = (0, 0, z hdot/h): not solenoidal, the
+    dissertation's tool to densify a loose cluster before the molding
+    (tutorials/compressionMolding). The gap must stay open: the run must
+    end before time startTime + h0/closingSpeed.
 
 Usage
     \verbatim
@@ -36,13 +46,17 @@ Usage
 
     \table
         Property  | Description                        | Required | Default
-        flow      | simpleShear planarExtension uniform rigidRotation | yes |
+        flow      | simpleShear planarExtension uniform rigidRotation squeeze | yes |
         nu        | kinematic viscosity [m^2/s], > 0   | yes      |
         shearRate | simpleShear: gdot [1/s]            | yes      |
         rate      | planarExtension: rate [1/s]        | yes      |
         U         | uniform: velocity [m/s]            | yes      |
         Omega     | rigidRotation: angular velocity [1/s] | yes   |
         origin    | rigidRotation: centre [m]          | no       | (0 0 0)
+        h0        | squeeze: gap at startTime [m], > 0 | yes      |
+        closingSpeed | squeeze: -dh/dt [m/s], > 0      | yes      |
+        startTime | squeeze: time at which h = h0 [s]  | no       | 0
+        precompress | squeeze: eq. 39 instead of eq. 40 | no      | false
     \endtable
 
 SourceFiles
@@ -88,6 +102,9 @@ class analytic
             const word& key,
             const char* what
         ) const;
+
+        //- Read the squeeze flow's parameters and make flow_
+        void selectSqueeze(const scalar eta);
 
         //- Read flow's parameters and make flow_ (viscosity eta)
         void selectFlow(const word& flow, const scalar eta);

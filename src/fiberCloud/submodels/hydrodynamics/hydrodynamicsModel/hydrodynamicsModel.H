@@ -16,14 +16,14 @@ Usage
     \verbatim
     hydrodynamics
     {
-        model       slenderBody;        // beadChain | slenderBody
+        model       slenderBody;        // beadChain | slenderBody | passiveTracer
         slenderBodyCoeffs { nGauss 2; } // optional
     }
     \endverbatim
 
     \table
         Property    | Description                   | Required | Default
-        model       | beadChain or slenderBody      | yes      |
+        model       | beadChain, slenderBody or passiveTracer | yes |
         \<model\>Coeffs | coefficients of the model | no       |
     \endtable
 

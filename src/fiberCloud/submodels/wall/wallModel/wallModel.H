@@ -120,6 +120,11 @@ public:
             const fiberCore::ContactParameters& par,
             fiberCore::SegmentLoads& loads
         ) = 0;
+
+        //- Place moving walls at time t, the start of the fiber step
+        //  whose loads come next (default: the walls do not move)
+        virtual void moveTo(const scalar t)
+        {}
 };
 
 

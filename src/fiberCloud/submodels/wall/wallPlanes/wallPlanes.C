@@ -118,6 +118,83 @@ void Foam::wallModels::wallPlanes::addPatchPlanes
 }
 
 
+void Foam::wallModels::wallPlanes::readMoving
+(
+    const polyMesh& mesh,
+    const scalar tol
+)
+{
+    const dictionary* mv = coeffs_.findDict("moving", keyType::LITERAL);
+    if (!mv)
+    {
+        return;
+    }
+    planeSpeed_ = 0.5*checkedScalarEntry::get
+    (
+        *mv, "closingSpeed", checkedScalarEntry::positive(),
+        "the closing speed of the moving plates [m/s] (each plane moves at"
+        " half of it)"
+    );
+    startTime_ = mv->getOrDefault<scalar>("startTime", 0, keyType::LITERAL);
+    const point c = mesh.bounds().centre();
+    centre_ = fiberCore::Vector3(c.x(), c.y(), c.z());
+
+    // The planes of the moving patches, found again by their faces
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+    for (const label patchi : selectPatches(*mv, mesh))
+    {
+        DynamicList<vector> normals;
+        DynamicList<vector> sumACf;
+        DynamicList<scalar> sumA;
+        groupFaces(pbm[patchi], tol, normals, sumACf, sumA);
+        forAll(normals, g)
+        {
+            const point pc = sumACf[g]/sumA[g];
+            const fiberCore::Vector3 P(pc.x(), pc.y(), pc.z());
+            label found = -1;
+            for (size_t k = 0; k < planes_.size(); ++k)
+            {
+                if ((planes_[k].point - P).norm() <= tol)
+                {
+                    found = label(k);
+                }
+            }
+            if (found < 0)
+            {
+                FatalIOErrorInFunction(*mv)
+                    << "moving patch " << pbm[patchi].name() << " of "
+                    << mv->name() << " is not one of the wall planes:"
+                    << " list it under patches as well" << exit(FatalIOError);
+            }
+            moving_.push_back(found);
+            point0_.push_back(planes_[found].point);
+            Info<< "    wallPlanes: plane " << pc << " of patch "
+                << pbm[patchi].name() << " moves along its normal at "
+                << planeSpeed_ << " m/s from time " << startTime_ << endl;
+        }
+    }
+}
+
+
+void Foam::wallModels::wallPlanes::moveTo(const scalar t)
+{
+    for (size_t k = 0; k < moving_.size(); ++k)
+    {
+        fiberCore::WallPlane& pl = planes_[moving_[k]];
+        pl.point = point0_[k] + pl.normal*planeSpeed_*(t - startTime_);
+        if ((centre_ - pl.point).dot(pl.normal) <= 0)
+        {
+            FatalErrorInFunction
+                << "time " << t << ": the moving wall plane (normal "
+                << vector(pl.normal.x(), pl.normal.y(), pl.normal.z())
+                << ") has passed the centre of"
+                << " the mesh: the plates have closed; end the run"
+                << " before the gap closes" << exit(FatalError);
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::wallModels::wallPlanes::wallPlanes(const dictionary& dict, const polyMesh& mesh)
@@ -139,6 +216,7 @@ Foam::wallModels::wallPlanes::wallPlanes(const dictionary& dict, const polyMesh&
     {
         addPatchPlanes(mesh, pbm[patchi], tol);
     }
+    readMoving(mesh, tol);
     if (planes_.size() > 64)
     {
         WarningInFunction

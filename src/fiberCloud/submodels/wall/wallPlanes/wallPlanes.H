@@ -21,6 +21,17 @@ Description
     suffice. With the excluded-volume law a segment pressed by a load F
     stays within (a/Bev) ln(F/Aev) of the cap-on-face contact.
 
+    Moving planes (the mould plates of tutorials/compressionMolding,
+    dissertation 4.2): the planes of the patches in moving/patches advance
+    along their normals (into the fluid) at closingSpeed/2 from startTime,
+        point(t) = point0 + n closingSpeed/2 (t - startTime),
+    so two facing plates close their gap at closingSpeed, with the
+    analytic squeeze flow's w = z hdot/h at the plates (flowProvider
+    analytic, flow squeeze, the same closingSpeed and startTime). They are
+    placed at the start time of each fiber step. Moving planes must not
+    cross: the run stops when a moving plane passes the centre of the
+    mesh's bounding box.
+
 Usage
     \verbatim
     wall
@@ -30,6 +41,12 @@ Usage
         {
             // patches   (top bottom);  // default: every patch of type wall
             // planarTol 1e-8;
+            // moving                      // optional: closing plates
+            // {
+            //     patches      (top bottom);
+            //     closingSpeed 0.01;       // [m/s] gap closing speed
+            //     startTime    0;          // [s]
+            // }
         }
     }
     \endverbatim
@@ -38,6 +55,14 @@ Usage
         Property  | Description                               | Required | Default
         patches   | patch names, groups or regular expressions, each matching a patch | no | all wall patches
         planarTol | plane offset tolerance, relative to the mesh, >= 0 | no | 1e-8
+        moving    | sub-dictionary: closing plates       | no | none
+    \endtable
+
+    \table
+        moving keyword | Description                      | Required | Default
+        patches   | the moving patches (names, groups, regular expressions) | yes |
+        closingSpeed | gap closing speed [m/s], > 0 (each plane: half) | yes |
+        startTime | time at which the planes are at their patches [s] | no | 0
     \endtable
 
 SourceFiles
@@ -70,6 +95,17 @@ class wallPlanes
         //- One plane per planar wall patch
         std::vector<fiberCore::WallPlane> planes_;
 
+        //- Moving planes: their indices in planes_, initial points
+        std::vector<label> moving_;
+        std::vector<fiberCore::Vector3> point0_;
+
+        //- Plane speed (closingSpeed/2) [m/s] and start time [s]
+        scalar planeSpeed_ = 0;
+        scalar startTime_ = 0;
+
+        //- Centre of the mesh's bounding box (moving planes stop there)
+        fiberCore::Vector3 centre_;
+
 
     // Private Member Functions
 
@@ -81,6 +117,9 @@ class wallPlanes
             const polyPatch& pp,
             const scalar tol
         );
+
+        //- Read the moving sub-dictionary and mark the moving planes
+        void readMoving(const polyMesh& mesh, const scalar tol);
 
 
 public:
@@ -97,6 +136,9 @@ public:
     {
         return planes_;
     }
+
+    //- Place the moving planes at time t
+    void moveTo(const scalar t) override;
 
     label contactLoads
     (
