@@ -81,6 +81,14 @@ void Foam::flowProviderModels::analytic::selectSqueeze(const scalar eta)
     );
     const scalar t0(coeffs_.getOrDefault<scalar>("startTime", 0));
     const bool pre(coeffs_.getOrDefault<bool>("precompress", false));
+    if (h0 + speed*t0 <= 0)
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "flow squeeze in " << coeffs_.name() << ": h(0) = h0 -"
+            << " closingSpeed (0 - startTime) = " << h0 + speed*t0
+            << " m: the gap has closed before time 0 (startTime "
+            << t0 << ")" << exit(FatalIOError);
+    }
     // The core's h(t) = h0c + hdot t with h0c = h(0)
     flow_.reset
     (
@@ -211,6 +219,30 @@ Foam::flowProviderModels::analytic::analytic
 
     selectFlow(flow, eta);
     Info<< ", nu " << nu << " (eta = rho nu = " << eta << " Pa s)" << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::flowProviderModels::analytic::sample
+(
+    const fiberCore::Vector3* x,
+    int n,
+    double t,
+    fiberCore::FlowSample* out
+) const
+{
+    try
+    {
+        flow_->sample(x, n, t, out);
+    }
+    catch (const std::exception& e)
+    {
+        // The squeeze flow past the closing of its gap
+        FatalErrorInFunction
+            << coeffs_.name() << ", time " << t << ": " << e.what()
+            << exit(FatalError);
+    }
 }
 
 

@@ -126,10 +126,7 @@ public:
         int n,
         double t,
         fiberCore::FlowSample* out
-    ) const override
-    {
-        flow_->sample(x, n, t, out);
-    }
+    ) const override;
 };
 
 
