@@ -2,9 +2,9 @@
 """Plots and tables of the compressionMolding tutorial (PNG + CSV).
 
   orientation.png/.csv   psi(phi) per coverage (100, 67, 50, 33 %) for each
-                         setting, with the affine image of the start's
-                         histogram (an infinitely thin fiber that deforms
-                         with the matrix) and A_xx
+                         setting, with the affine image of the seeded
+                         state (setting "affine": infinitely thin fibers
+                         that turn with the matrix) and A_xx
   volumeFraction33.png/.csv  bundle volume fraction against x at 33 %
   separation.csv         edge depletion per setting: E, the share of the
                          bundle volume beyond |x| > 0.75 X(t) (X = a h0/h,
@@ -54,9 +54,14 @@ def main():
             ax.plot(phi, ps, "o-", ms=3, label=LABELS[s])
             rows += [dict(setting=s, coverage=cov, phi=f, psi=v, Axx=smc.Axx(c))
                      for f, v in zip(phi, ps)]
-        f = np.linspace(-math.pi/2, math.pi/2, 181)
-        ax.plot(f, smc.psiAffine(f, stretch), "k--", lw=1,
-                label="affine, isotropic start")
+        # The affine image of the seeded state (an infinitely thin fiber
+        # that turns with the matrix: p -> F p/|F p|, F = diag(h0/h, 1))
+        c0 = smc.readCloud(f"mold-{settings[-1]}", "0")
+        c0["direction"] = c0["direction"]*np.array([stretch, 1.0, 1/stretch])
+        phi, ps = smc.psi(c0)
+        ax.plot(phi, ps, "k--", lw=1, label="affine image of the start")
+        rows += [dict(setting="affine", coverage=cov, phi=f, psi=v,
+                      Axx=smc.Axx(c0)) for f, v in zip(phi, ps)]
         ax.set_title(f"mold coverage {cov} %")
         ax.set_xlabel("phi [rad]")
         ax.set_xlim(-math.pi/2, math.pi/2)

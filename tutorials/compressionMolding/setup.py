@@ -41,7 +41,7 @@ PRESETS = {
     "default": dict(a=25e-3, b=15e-3, f0=0.05, fPre=0.10, nSeg=NSEG, dt=DT, speedPre=0.05),
     # 5,099 bundles (81,584 segments) as in the dissertation, at 25 %:
     # 2 a 2 b h0 0.25 = 5,099 x 4.909e-9 m^3
-    "full":    dict(a=65e-3, b=40e-3, f0=0.025, fPre=0.25, nSeg=NSEG, dt=DT, speedPre=0.05),
+    "full":    dict(a=65e-3, b=40.65e-3, f0=0.025, fPre=0.25, nSeg=NSEG, dt=DT, speedPre=0.05),
 }
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\

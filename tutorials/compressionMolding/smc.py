@@ -111,12 +111,6 @@ def Axx(cloud):
     return float((w*p[:, 0]**2).sum()/w.sum())
 
 
-def psiAffine(phi, stretch):
-    """Affine (infinitely thin) image of the planar isotropic psi = 1/pi
-    under x -> stretch x, y fixed: tan phi' = tan phi/stretch"""
-    return stretch/(math.pi*(np.cos(phi)**2 + stretch**2*np.sin(phi)**2))
-
-
 def latestTime(case):
     ts = [d for d in os.listdir(case)
           if os.path.isdir(f"{case}/{d}/lagrangian/fiberCloud")]
