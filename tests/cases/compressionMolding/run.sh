@@ -11,7 +11,7 @@ requireTools blockMesh fiberSeed fiberFoam foamDictionary
 freshCase "$FIBERFOAM_DIR/tutorials/compressionMolding"
 
 ./Allrun -test > log.Allrun 2>&1 || { tail -30 log.Allrun; fail "Allrun -test"; }
-cat log.Allrun | sed -n '/edge depletion/,$p'
+sed -n '/edge depletion/,$p' log.Allrun
 
 "$PYTHON" "$testDir/check.py" "$runDir" || fail "check.py"
 
