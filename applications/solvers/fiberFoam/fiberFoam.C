@@ -24,8 +24,10 @@ Description
     stepping").
 
     Contact, walls, friction and breakage are sub-models of the cloud
-    (fiberCloud.H). Not in this build: parallel runs ("-parallel" stops
-    with a message saying so).
+    (fiberCloud.H). Parallel runs (decomposePar, then mpirun -np N
+    fiberFoam -parallel) solve each fiber on the processor that holds it;
+    a fiber on several processors, contacts and crossing planes stop with
+    a message for now (docs/parallel.md).
 
     A start time without fibers (no lagrangian/fiberCloud, or an empty
     one) stops with a message naming fiberSeed.
@@ -40,7 +42,7 @@ Description
     continues the run bit for bit (tests/cases/killRestart).
 
 Usage
-    fiberFoam [-case dir]
+    fiberFoam [-case dir] [-parallel]
 
 \*---------------------------------------------------------------------------*/
 
@@ -82,25 +84,6 @@ int main(int argc, char *argv[])
     (
         "Fibers (chains of rigid segments) in a given flow."
     );
-    // The segments of one chain must be solved together; until the gather
-    // over processors exists, a parallel run would be silently wrong. Stop
-    // with an explicit message (before MPI starts, so that a plain
-    // "fiberFoam -parallel" and "mpirun -np N fiberFoam -parallel" say the
-    // same), rather than argList::noParallel()'s generic "invalid option"
-    for (int argi = 1; argi < argc; ++argi)
-    {
-        if (std::string(argv[argi]) == "-parallel")
-        {
-            FatalErrorInFunction
-                << "fiberFoam: parallel runs are not supported yet (the"
-                << " segments of a fiber must be solved together and the"
-                << " gather of fibers across processors is not built)." << nl
-                << "    Run fiberFoam serially on the undecomposed case."
-                << exit(FatalError);
-        }
-    }
-    argList::noParallel();
-
     #include "setRootCase.H"
     #include "createTime.H"
     #include "createMesh.H"
@@ -112,7 +95,8 @@ int main(int argc, char *argv[])
     (
         runTime.path()/runTime.timeName()/cloud::prefix/cloudName
     );
-    if (!isDir(cloudDir))
+    // (in parallel: on any processor; one may hold none)
+    if (!returnReduce(isDir(cloudDir), orOp<bool>()))
     {
         FatalErrorInFunction
             << "No fibers at the start time " << runTime.timeName()

@@ -7,6 +7,7 @@
 #include "fiberCloud.H"
 #include "coreVectors.H"
 #include "fiberChainOrder.H"
+#include "fiberParallel.H"
 #include <algorithm>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -277,6 +278,9 @@ void Foam::fiberChainMap::writeSegment(const int f, const int i, const int k)
 
 void Foam::fiberChainMap::leaveThroughBoundary(fiberSegment& s, const point& c)
 {
+    // parallel hook (fiberParallel.H): a processor face stops the run
+    fiberParallel::checkProcessorFace(s, mesh_, c);
+
     // Through a cyclic pair (shift it back in) or out of the domain
     point target = c;
     label celli = mesh_.findCell(c);

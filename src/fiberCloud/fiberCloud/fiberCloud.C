@@ -13,6 +13,7 @@
 #include "fiberTimeStepControl.H"
 #include "fiberBreakageRecords.H"
 #include "fiberEulerianFields.H"
+#include "fiberParallel.H"
 #include "HashSet.H"
 #include "MinMax.H"
 #include "hydrodynamicsModel.H"
@@ -295,6 +296,7 @@ void Foam::fiberCloud::readProperties()
     readMaterial(dict.subDict("material"));
 
     hydrodynamics_ = hydrodynamicsModel::New(dict);
+    fiberParallel::checkFlowCase(dict, mesh_);  // parallel hook (fiberParallel.H)
     flowProvider_ = flowProviderModel::New(dict, mesh_, rho_);
     integrator_ = integratorModel::New(dict);
     bending_ = bendingModel::New(dict);
@@ -394,6 +396,13 @@ void Foam::fiberCloud::start()
     Info<< endl;
 
     map_->gather(*this, E_, sigmaU_, state_.nextFiberId());
+    // parallel hook (fiberParallel.H): the checks, global next fiber id
+    state_.nextFiberId() = fiberParallel::start
+    (
+        *this, properties_(), contact_->active(),
+        max(state_.nextFiberId(), label(map_->fibers().nextId))
+    );
+    map_->fibers().nextId = state_.nextFiberId();
     contacts_.reset
     (
         new fiberContactManager(name(), *contact_, *friction_, *wall_)
@@ -423,7 +432,11 @@ void Foam::fiberCloud::start()
     }
     if (orientations_->on())
     {
-        orientations_->write(map_->fibers(), state_.time());
+        // parallel hook (fiberParallel.H): all fibers on the master
+        orientations_->write
+        (
+            fiberParallel::gathered(map_->fibers()), state_.time()
+        );
     }
 }
 
@@ -523,9 +536,13 @@ void Foam::fiberCloud::adjustTimeStep()
 
 Foam::scalar Foam::fiberCloud::nextDeltaT(const scalar dtMax)
 {
-    return dtControl_->nextDeltaT
+    // parallel hook (fiberParallel.H): one step for all processors
+    return fiberParallel::minimum
     (
-        state_.lastDeltaT(), min(dtMax, 0.5*guard_->explicitLimit())
+        dtControl_->nextDeltaT
+        (
+            state_.lastDeltaT(), min(dtMax, 0.5*guard_->explicitLimit())
+        )
     );
 }
 
@@ -567,8 +584,14 @@ void Foam::fiberCloud::step(const scalar t0, const scalar dt)
         {
             dtControl_->beforeFiber(all, f);
         }
+        const label nOut = flowProvider_->nOutside();
         const fiberCore::SolveStatus st =
             stepper_->stepFiber(all, f, flow, t0, dt, loads);
+        // parallel hook (fiberParallel.H): samples on this processor
+        fiberParallel::checkSamples
+        (
+            nOut, flowProvider_->nOutside(), all.id[f], t0, name()
+        );
         if (dtControl_->active())
         {
             dtControl_->afterFiber(all, f);
@@ -672,13 +695,20 @@ void Foam::fiberCloud::breakFibers(const scalar t)
     std::vector<fiberCore::HingeCut> cuts;
     const label nCuts =
         breakage_->breakAndRecord(all, state_.totalSteps(), cuts);
+    // parallel hook (fiberParallel.H): ids unique over processors, the
+    // cut records of all processors on the master
+    const label nAll = fiberParallel::afterBreakage(all, firstNew, nCuts, cuts);
     state_.nextFiberId() = all.nextId;
-    if (nCuts == 0)
+    if (nAll == 0)
     {
         return;
     }
     state_.nBroken() += nCuts;
     breakageRecords_->write(cuts, t);
+    if (nCuts == 0)
+    {
+        return;
+    }
     map_->forgetOrder();
     if (contacts_->active())
     {
@@ -723,7 +753,11 @@ void Foam::fiberCloud::fiberStep(const scalar t0, const scalar dt)
     profile_.stop(fiberProfile::breakage, tp);
     tp = profile_.start();
     state_.nRemoved() += map_->scatter(*this, lengthOut_);
-    crossings_->afterStep(map_->fibers(), map_->exits(), t0 + dt);
+    crossings_->afterStep
+    (
+        // parallel hook (fiberParallel.H): the exits on the master
+        map_->fibers(), fiberParallel::gatheredExits(map_->exits()), t0 + dt
+    );
     for (const label id : map_->parked())
     {
         if (everParked_.insert(id) && everParked_.size() == 1)
@@ -746,7 +780,11 @@ void Foam::fiberCloud::report(const label nSub, const label removedBefore)
 {
     if (orientations_->due(state_.nEvolve()))
     {
-        orientations_->write(map_->fibers(), state_.time());
+        // parallel hook (fiberParallel.H): all fibers on the master
+        orientations_->write
+        (
+            fiberParallel::gathered(map_->fibers()), state_.time()
+        );
     }
     if (log_->due(state_.nEvolve()))
     {
@@ -764,6 +802,7 @@ void Foam::fiberCloud::report(const label nSub, const label removedBefore)
         c.nOutside = flowProvider_->nOutside();
         c.nParked = label(map_->parked().size());
         c.nEverParked = everParked_.size();
+        fiberParallel::reduceCounts(c);  // parallel hook (fiberParallel.H)
         log_->write(mesh_.time(), c);
     }
 }
@@ -1052,12 +1091,14 @@ void Foam::fiberCloud::writeSummary()
     {
         return;
     }
+    // parallel hook (fiberParallel.H): the sums over processors
     Info<< "fiberCloud " << name() << ": fibers left through outlets "
-        << state_.nRemoved() << ", ";
+        << fiberParallel::sum(state_.nRemoved()) << ", ";
     crossings_->writeCounts(Info);
     Info<< " (this run); fibers parked beyond boundaries that are no"
-        << " outlets " << map_->parked().size() << " now, "
-        << everParked_.size() << " in this run" << endl;
+        << " outlets " << fiberParallel::sum(label(map_->parked().size()))
+        << " now, " << fiberParallel::sum(everParked_.size())
+        << " in this run" << endl;
 }
 
 

@@ -158,10 +158,8 @@ void Foam::fiberCloudState::write() const
 
 void Foam::fiberCloudState::writeMarker() const
 {
-    if (!Pstream::master())
-    {
-        return;
-    }
+    // parallel hook (fiberParallel.H): every processor directory holds
+    // its state and its marker (a restart checks its own)
     const fileName dir
     (
         mesh_.time().timePath()/"uniform"/cloud::prefix/cloudName_

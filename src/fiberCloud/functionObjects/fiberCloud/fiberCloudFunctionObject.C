@@ -40,33 +40,6 @@ namespace
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::functionObjects::fiberCloudFunctionObject::checkSerial
-(
-    const word& name,
-    const Time& runTime,
-    const dictionary& dict
-) const
-{
-    if (Pstream::parRun())
-    {
-        // Before the cloud is read: each processor would step the pieces
-        // of the fibers it holds, and the first fiber across processors
-        // would stop the run later with a misleading "missing or repeated
-        // segment"
-        FatalIOErrorInFunction(dict)
-            << "Function object " << name << " (type fiberCloud) does not run"
-            << " in parallel yet: the segments of a fiber are solved"
-            << " together and the gather of fibers across processors is not"
-            << " built." << nl
-            << "Run " << runTime.controlDict().getOrDefault<word>
-               ("application", "the solver")
-            << " serially on the undecomposed case (without -parallel), or"
-            << " remove the function object from this run"
-            << exit(FatalIOError);
-    }
-}
-
-
 void Foam::functionObjects::fiberCloudFunctionObject::checkTransient
 (
     const word& name,
@@ -192,7 +165,6 @@ Foam::functionObjects::fiberCloudFunctionObject::fiberCloudFunctionObject
 {
     // FatalIOError, not FatalError: functionObjectList turns a FatalError
     // of a construction into a warning and runs the solver without us
-    checkSerial(name, runTime, dict);
     checkTransient(name, runTime, dict);
 
     const word cloudName

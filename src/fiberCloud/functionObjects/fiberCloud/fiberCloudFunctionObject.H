@@ -48,9 +48,12 @@ Description
     A steady solver (simpleFoam: ddtSchemes default steadyState) has no
     time to advance fibers in: construction stops with a FatalIOError that
     names fiberFoam with flowProvider frozen on the converged result.
-    Serial runs only (the chains are gathered on one processor): in a
-    parallel run construction stops with a FatalIOError saying so. A start
-    time without fibers gives a warning (the solver runs on).
+    In a parallel run each processor solves the fibers that lie wholly in
+    its cells (fiberParallel.H, docs/parallel.md); a fiber on several
+    processors, contacts or crossing planes stop the construction with a
+    FatalIOError, a fiber reaching a processor boundary stops the run with
+    a FatalError naming it. A start time without fibers gives a warning
+    (the solver runs on).
 
 Usage
     system/controlDict of the flow case:
@@ -122,15 +125,6 @@ class fiberCloudFunctionObject
 
 
     // Private Member Functions
-
-        //- Stop (FatalIOError) in a parallel run: the fibers are not
-        //  gathered across processors
-        void checkSerial
-        (
-            const word& name,
-            const Time& runTime,
-            const dictionary& dict
-        ) const;
 
         //- Stop (FatalIOError) in a steady solver (ddtSchemes default or
         //  ddt(U) steadyState)

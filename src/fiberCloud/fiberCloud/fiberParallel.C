@@ -1,0 +1,524 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "fiberParallel.H"
+#include "globalIndex.H"
+#include "processorPolyPatch.H"
+#include "HashSet.H"
+#include "Map.H"
+#include "frozen.H"
+#include "coreVectors.H"
+#include <algorithm>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+    using namespace Foam;
+
+    //- Work storage of the gathers (the records are written at once; a
+    //  second cloud of the process reuses it after the first wrote)
+    fiberCore::FiberSet& gatheredSet()
+    {
+        static fiberCore::FiberSet set;
+        return set;
+    }
+
+    std::vector<fiberCrossingRecords::outletExit>& gatheredExitList()
+    {
+        static std::vector<fiberCrossingRecords::outletExit> exits;
+        return exits;
+    }
+
+    void pack(DynamicList<scalar>& buf, const fiberCore::Vector3& v)
+    {
+        buf.append(v.x());
+        buf.append(v.y());
+        buf.append(v.z());
+    }
+
+    fiberCore::Vector3 unpack(const scalarList& buf, label& i)
+    {
+        const fiberCore::Vector3 v(buf[i], buf[i + 1], buf[i + 2]);
+        i += 3;
+        return v;
+    }
+
+    //- Every processor's list on the master (gatherList), the others
+    //  keep theirs
+    List<scalarList> gatherScalars(DynamicList<scalar>& mine)
+    {
+        List<scalarList> all(Pstream::nProcs());
+        all[Pstream::myProcNo()].transfer(mine);
+        Pstream::gatherList(all);
+        return all;
+    }
+
+    //- The chains of one processor's packed set into set (fiber order:
+    //  as packed)
+    void appendFiber
+    (
+        const scalarList& buf,
+        label i,
+        fiberCore::FiberSet& set
+    )
+    {
+        const long id = long(buf[i++]);
+        const int N = int(buf[i++]);
+        fiberCore::FiberMaterial m;
+        m.d = buf[i++];
+        m.E = buf[i++];
+        m.sigmaU = buf[i++];
+        for (int h = 0; h <= N; ++h)
+        {
+            set.x.push_back(unpack(buf, i));
+        }
+        for (int k = 0; k < N; ++k)
+        {
+            set.p.push_back(unpack(buf, i));
+            set.l.push_back(buf[i++]);
+            set.v.push_back(fiberCore::Vector3::Zero());
+            set.w.push_back(fiberCore::Vector3::Zero());
+            set.vHist.push_back(fiberCore::Vector3::Zero());
+            set.wHist.push_back(fiberCore::Vector3::Zero());
+        }
+        set.hasHistory.push_back(0);
+        set.dtHist.push_back(0);
+        set.material.push_back(m);
+        set.id.push_back(id);
+        set.segOffset.push_back(set.segOffset.back() + N);
+    }
+
+    //- Stop (FatalIOError) if a fiber has segments on several processors
+    //  (compared on the master, once at the start); the segments per
+    //  processor, maxId the largest local fiber id
+    labelList checkWhole
+    (
+        const Cloud<fiberSegment>& cloud,
+        const dictionary& properties,
+        label& maxId
+    )
+    {
+        // Every fiber on one processor: the ids of each, compared on the
+        // master (once, at the start)
+        labelHashSet ids;
+        for (const fiberSegment& s : cloud)
+        {
+            ids.insert(s.fiberId());
+            maxId = max(maxId, s.fiberId());
+        }
+        List<labelList> all(Pstream::nProcs());
+        all[Pstream::myProcNo()] = ids.sortedToc();
+        Pstream::gatherList(all);
+        DynamicList<label> bad;
+        labelList nSeg(Pstream::nProcs(), 0);
+        nSeg[Pstream::myProcNo()] = cloud.size();
+        Pstream::gatherList(nSeg);
+        label nBad = 0;
+        if (Pstream::master())
+        {
+            Map<label> where;
+            forAll(all, proci)
+            {
+                for (const label id : all[proci])
+                {
+                    const auto it = where.cfind(id);
+                    if (!it.found())
+                    {
+                        where.insert(id, proci);
+                    }
+                    else if (++nBad <= 10)
+                    {
+                        bad.append(id);
+                        bad.append(it.val());
+                        bad.append(proci);
+                    }
+                }
+            }
+        }
+        Pstream::scatter(bad);
+        Pstream::scatter(nBad);
+        if (nBad)
+        {
+            FatalIOErrorInFunction(properties)
+                << "Cloud " << cloud.name() << " at time "
+                << cloud.pMesh().time().timeName() << ": " << nBad
+                << " fibers have segments on more than one processor:";
+            for (label i = 0; i < bad.size(); i += 3)
+            {
+                FatalIOError
+                    << nl << "    fiber " << bad[i] << " on processors "
+                    << bad[i + 1] << " and " << bad[i + 2];
+            }
+            FatalIOError
+                << nl << "In this build every fiber lies on one processor, which"
+                << " solves it (docs/parallel.md): decompose so that no fiber is"
+                << " cut (method simple or hierarchical, with the cuts between"
+                << " the fibers), or run serially" << exit(FatalIOError);
+        }
+        return nSeg;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::fiberParallel::start
+(
+    const Cloud<fiberSegment>& cloud,
+    const dictionary& properties,
+    const bool contacts,
+    const label nextFiberId
+)
+{
+    if (!Pstream::parRun())
+    {
+        return nextFiberId;
+    }
+    const word& name = cloud.name();
+    if (contacts)
+    {
+        FatalIOErrorInFunction(properties)
+            << "Cloud " << name << ": contacts (keyword contact) do not run"
+            << " in parallel yet: the neighbour search needs the segments of"
+            << " the neighbour processors within cut-off plus skin (halo"
+            << " segments, docs/parallel.md), which are not exchanged in"
+            << " this build." << nl
+            << "Run the case serially, or without contact"
+            << exit(FatalIOError);
+    }
+    if (properties.found("crossings"))
+    {
+        FatalIOErrorInFunction(properties)
+            << "Cloud " << name << ": crossing records (keyword crossings)"
+            << " are not written in parallel yet (the master would see its"
+            << " own fibers only)." << nl
+            << "Run the case serially, or without crossings"
+            << exit(FatalIOError);
+    }
+
+    label maxId = -1;
+    const labelList nSeg(checkWhole(cloud, properties, maxId));
+    Info<< "fiberCloud " << name << ": parallel run on "
+        << Pstream::nProcs() << " processors, segments per processor "
+        << flatOutput(nSeg) << ", every fiber on one processor (each"
+        << " solves its own fibers as in serial; docs/parallel.md)" << nl
+        << endl;
+    return returnReduce(max(maxId + 1, nextFiberId), maxOp<label>());
+}
+
+
+void Foam::fiberParallel::checkFlowCase
+(
+    const dictionary& properties,
+    const fvMesh& mesh
+)
+{
+    if (!Pstream::parRun() || !properties.isDict("flowProvider"))
+    {
+        return;
+    }
+    const dictionary& fp = properties.subDict("flowProvider");
+    const word model(fp.getOrDefault<word>("model", word::null));
+    if ((model != "frozen" && model != "timeSeries") || !fp.isDict(model + "Coeffs"))
+    {
+        return;
+    }
+    const dictionary& coeffs = fp.subDict(model + "Coeffs");
+    const fileName dir(flowProviderModels::flowCaseDir(coeffs, mesh));
+    if (!isDir(dir/"constant"/"polyMesh"))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Parallel run: the flow case " << dir << " (keyword case) has"
+            << " no constant/polyMesh"
+            << (isDir(dir/"processor0") ? " (it is decomposed only)" : "")
+            << ". In this build every processor reads the whole flow case"
+            << " (the samples are those of a serial run)." << nl
+            << "Reconstruct it first: reconstructPar -case " << dir
+            << exit(FatalIOError);
+    }
+    Info<< "    parallel run: every processor reads the whole flow case "
+        << dir << " (undecomposed: each sample as in serial)" << nl;
+}
+
+
+void Foam::fiberParallel::checkProcessorFace
+(
+    const fiberSegment& s,
+    const polyMesh& mesh,
+    const point& c
+)
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+    const label patchi = pbm.whichPatch(s.face());
+    if (patchi < 0 || !isA<processorPolyPatch>(pbm[patchi]))
+    {
+        return;
+    }
+    const processorPolyPatch& pp =
+        refCast<const processorPolyPatch>(pbm[patchi]);
+    FatalErrorInFunction
+        << "Fiber " << s.fiberId() << ", segment " << s.segmentIndex()
+        << ": in the step to time " << mesh.time().timeName()
+        << " its centre " << c << " moves from processor "
+        << Pstream::myProcNo() << " across the processor patch "
+        << pp.name() << " into processor " << pp.neighbProcNo() << "." << nl
+        << "A fiber across processors is not built yet (its segments"
+        << " would have to be solved together: docs/parallel.md). Decompose"
+        << " so that each fiber stays within one processor for the whole"
+        << " run, or run serially" << exit(FatalError);
+}
+
+
+void Foam::fiberParallel::checkSamples
+(
+    const label before,
+    const label after,
+    const long fiberId,
+    const scalar t0,
+    const word& cloudName
+)
+{
+    if (!Pstream::parRun() || after == before)
+    {
+        return;
+    }
+    FatalErrorInFunction
+        << "Fiber " << fiberId << " of cloud " << cloudName << ", step from"
+        << " time " << t0 << ": " << after - before << " flow samples lie"
+        << " outside the flow mesh of processor " << Pstream::myProcNo()
+        << " (beyond a processor boundary, or outside the domain)." << nl
+        << "Samples on other processors are not exchanged yet"
+        << " (docs/parallel.md): decompose so that each fiber stays away"
+        << " from the processor boundaries, or run serially"
+        << exit(FatalError);
+}
+
+
+void Foam::fiberParallel::reduceCounts(fiberProgressLog::counts& c)
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    reduce(c.nFibers, sumOp<label>());
+    reduce(c.nSegments, sumOp<label>());
+    reduce(c.nContacts, sumOp<label>());
+    reduce(c.nWallContacts, sumOp<label>());
+    reduce(c.nListBuilds, maxOp<label>());
+    reduce(c.nBroken, sumOp<label>());
+    reduce(c.maxHingeAngle, maxOp<scalar>());
+    reduce(c.nRemoved, sumOp<label>());
+    reduce(c.nOutside, sumOp<label>());
+    reduce(c.nParked, sumOp<label>());
+    reduce(c.nEverParked, sumOp<label>());
+}
+
+
+const fiberCore::FiberSet& Foam::fiberParallel::gathered
+(
+    const fiberCore::FiberSet& local
+)
+{
+    if (!Pstream::parRun())
+    {
+        return local;
+    }
+    // id, N, d, E, sigmaU, the hinges, then direction and length per
+    // segment: the values, not rebuilt (records bit for bit as serial)
+    DynamicList<scalar> mine;
+    for (int f = 0; f < local.nFibers(); ++f)
+    {
+        const int N = local.nSegments(f);
+        mine.append(scalar(local.id[f]));
+        mine.append(scalar(N));
+        mine.append(local.material[f].d);
+        mine.append(local.material[f].E);
+        mine.append(local.material[f].sigmaU);
+        for (int h = 0; h <= N; ++h)
+        {
+            pack(mine, local.x[local.hingeBegin(f) + h]);
+        }
+        for (int k = local.segBegin(f); k < local.segBegin(f + 1); ++k)
+        {
+            pack(mine, local.p[k]);
+            mine.append(local.l[k]);
+        }
+    }
+    const List<scalarList> all(gatherScalars(mine));
+
+    fiberCore::FiberSet& set = gatheredSet();
+    set = fiberCore::FiberSet();
+    if (!Pstream::master())
+    {
+        return set;
+    }
+    // (id, processor, start) of every fiber, in id order: the serial
+    // gather's order
+    struct entry { long id; label proci; label start; };
+    std::vector<entry> fibers;
+    forAll(all, proci)
+    {
+        const scalarList& buf = all[proci];
+        label i = 0;
+        while (i < buf.size())
+        {
+            const int N = int(buf[i + 1]);
+            fibers.push_back({long(buf[i]), label(proci), i});
+            i += 5 + 3*(N + 1) + 4*N;
+        }
+    }
+    std::sort
+    (
+        fibers.begin(), fibers.end(),
+        [](const entry& a, const entry& b) { return a.id < b.id; }
+    );
+    for (const entry& e : fibers)
+    {
+        appendFiber(all[e.proci], e.start, set);
+    }
+    set.nextId = local.nextId;
+    return set;
+}
+
+
+const std::vector<Foam::fiberCrossingRecords::outletExit>&
+Foam::fiberParallel::gatheredExits
+(
+    const std::vector<fiberCrossingRecords::outletExit>& local
+)
+{
+    if (!Pstream::parRun())
+    {
+        return local;
+    }
+    std::vector<fiberCrossingRecords::outletExit>& out = gatheredExitList();
+    out.clear();
+    if (returnReduce(label(local.size()), sumOp<label>()) == 0)
+    {
+        return out;
+    }
+    DynamicList<scalar> mine;
+    for (const fiberCrossingRecords::outletExit& e : local)
+    {
+        mine.append(scalar(e.fiberId));
+        mine.append(scalar(e.patchi));
+        mine.append(e.place.x());
+        mine.append(e.place.y());
+        mine.append(e.place.z());
+        mine.append(e.length);
+        mine.append(scalar(e.nSegments));
+    }
+    const List<scalarList> all(gatherScalars(mine));
+    if (Pstream::master())
+    {
+        // (the patches before the processor patches are the same on
+        // every processor: decomposePar keeps their order)
+        for (const scalarList& buf : all)
+        {
+            for (label i = 0; i + 6 < buf.size(); i += 7)
+            {
+                out.push_back
+                ({
+                    label(buf[i]), label(buf[i + 1]),
+                    point(buf[i + 2], buf[i + 3], buf[i + 4]),
+                    buf[i + 5], label(buf[i + 6])
+                });
+            }
+        }
+    }
+    return out;
+}
+
+
+Foam::label Foam::fiberParallel::afterBreakage
+(
+    fiberCore::FiberSet& all,
+    const long firstNew,
+    const label nCuts,
+    std::vector<fiberCore::HingeCut>& cuts
+)
+{
+    if (!Pstream::parRun())
+    {
+        return nCuts;
+    }
+    // The new ids of processor p: base + offset(p) + j, the offsets of the
+    // counts in processor order (globalIndex): unique over processors
+    const label base = returnReduce(label(firstNew), maxOp<label>());
+    const globalIndex gi(label(all.nextId - firstNew));
+    const long shift = long(base + gi.offset(Pstream::myProcNo())) - firstNew;
+    const auto remap = [&](const long id)
+    {
+        return id >= firstNew ? id + shift : id;
+    };
+    for (long& id : all.id)
+    {
+        id = remap(id);
+    }
+    all.nextId = long(base) + gi.size();
+
+    // The cut records on the master (in processor order)
+    DynamicList<scalar> mine;
+    for (fiberCore::HingeCut& c : cuts)
+    {
+        c.parentId = remap(c.parentId);
+        c.childIds[0] = remap(c.childIds[0]);
+        c.childIds[1] = remap(c.childIds[1]);
+        mine.append(scalar(c.parentId));
+        mine.append(scalar(c.childIds[0]));
+        mine.append(scalar(c.childIds[1]));
+        mine.append(scalar(c.hinge));
+        mine.append(c.theta);
+        mine.append(c.thetaCrit);
+        pack(mine, c.x);
+    }
+    const label nAll = returnReduce(nCuts, sumOp<label>());
+    if (nAll == 0)
+    {
+        return 0;
+    }
+    const List<scalarList> bufs(gatherScalars(mine));
+    cuts.clear();
+    if (Pstream::master())
+    {
+        for (const scalarList& buf : bufs)
+        {
+            for (label i = 0; i + 8 < buf.size();)
+            {
+                fiberCore::HingeCut c;
+                c.parentId = long(buf[i]);
+                c.childIds[0] = long(buf[i + 1]);
+                c.childIds[1] = long(buf[i + 2]);
+                c.hinge = int(buf[i + 3]);
+                c.theta = buf[i + 4];
+                c.thetaCrit = buf[i + 5];
+                i += 6;
+                c.x = unpack(buf, i);
+                cuts.push_back(c);
+            }
+        }
+    }
+    return nAll;
+}
+
+
+Foam::label Foam::fiberParallel::sum(const label n)
+{
+    return Pstream::parRun() ? returnReduce(n, sumOp<label>()) : n;
+}
+
+
+Foam::scalar Foam::fiberParallel::minimum(const scalar x)
+{
+    return Pstream::parRun() ? returnReduce(x, minOp<scalar>()) : x;
+}
+
+
+// ************************************************************************* //

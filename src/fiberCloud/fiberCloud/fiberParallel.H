@@ -1,0 +1,131 @@
+/*---------------------------------------------------------------------------*\
+  fiberFoam: fiber-segment simulation in OpenFOAM flows
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Namespace
+    Foam::fiberParallel
+
+Description
+    The cloud's parallel run on OpenFOAM's decomposition (docs/parallel.md),
+    first stage: every fiber lies wholly on one processor (the one that
+    holds its segments), which assembles and solves it exactly as in
+    serial. What a fiber's step needs from another processor is not
+    exchanged yet, so whatever would need it stops the run with a
+    FatalError naming the fiber, the processors and the time:
+      - a fiber with segments on more than one processor at the start
+        (decomposePar cut it), checked once (start);
+      - a segment whose tracking reaches a processor face in scatter (it
+        would enter the neighbour's cells: checkProcessorFace);
+      - a flow sample of a fiber outside its processor's flow mesh
+        (checkSamples: beyond a processor face, or outside the domain);
+      - contacts (the neighbour search needs halo segments of the
+        neighbour processors) and crossing planes (the records need the
+        fibers' centres on one processor): at the start.
+    Everything else is made global here: the progress counts (sums and
+    maxima over processors), the fiber ids of breakage (globalIndex
+    offsets, so ids stay unique), the records written by the master
+    (orientations, outlet exits, breakage cuts: gathered), the adaptive
+    time step (the minimum over processors).
+
+    In a serial run every function is the identity (nothing is
+    exchanged, nothing changes: bit for bit as before).
+
+    Hooks: the calls in fiberCloud.C and fiberChainMap.C marked
+    "parallel hook (fiberParallel.H)".
+
+SourceFiles
+    fiberParallel.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberParallel_H
+#define fiberParallel_H
+
+#include "Cloud.H"
+#include "fiberSegment.H"
+#include "fiberProgressLog.H"
+#include "fiberCrossingRecords.H"
+#include "state/FiberSet.H"
+#include "breakage/HingeBreakage.H"
+#include <vector>
+
+namespace Foam
+{
+namespace fiberParallel
+{
+
+//- Start of a dynamic cloud (after the first gather): in a parallel run
+//  stop (FatalIOError on the cloud's properties) for what does not run in
+//  parallel yet and for a fiber on several processors; log the
+//  decomposition. Returns the next fiber id over all processors
+label start
+(
+    const Cloud<fiberSegment>& cloud,
+    const dictionary& properties,
+    const bool contacts,
+    const label nextFiberId
+);
+
+//- Before the flow provider is built: a frozen or timeSeries flow case is
+//  read whole by every processor; stop if it is only decomposed
+void checkFlowCase(const dictionary& properties, const fvMesh& mesh);
+
+//- Scatter: a segment s that stopped on a boundary face short of its
+//  centre c. On a processor face: stop (it would enter the neighbour's
+//  cells; fibers across processors are not built)
+void checkProcessorFace
+(
+    const fiberSegment& s,
+    const polyMesh& mesh,
+    const point& c
+);
+
+//- After a fiber's step: stop if its flow samples left the processor's
+//  flow mesh (the provider's outside counter went from before to after)
+void checkSamples
+(
+    const label before,
+    const label after,
+    const long fiberId,
+    const scalar t0,
+    const word& cloudName
+);
+
+//- The progress counts over all processors
+void reduceCounts(fiberProgressLog::counts& c);
+
+//- The fibers of all processors on the master, in id order (the
+//  records it writes); serial: the local set
+const fiberCore::FiberSet& gathered(const fiberCore::FiberSet& local);
+
+//- The outlet exits of all processors on the master; serial: local
+const std::vector<fiberCrossingRecords::outletExit>& gatheredExits
+(
+    const std::vector<fiberCrossingRecords::outletExit>& local
+);
+
+//- After a breakage check that gave the new pieces ids firstNew..
+//  all.nextId - 1: ids made unique over processors (globalIndex offsets
+//  in processor order), all.nextId the global next id, the cuts gathered
+//  on the master (renumbered). Returns the number of cuts of all
+//  processors (nCuts: this one's); serial: nothing changes
+label afterBreakage
+(
+    fiberCore::FiberSet& all,
+    const long firstNew,
+    const label nCuts,
+    std::vector<fiberCore::HingeCut>& cuts
+);
+
+//- A label summed over processors (serial: itself)
+label sum(const label n);
+
+//- The smallest of a value over processors (serial: itself)
+scalar minimum(const scalar x);
+
+} // End namespace fiberParallel
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
