@@ -395,14 +395,13 @@ void Foam::fiberCloud::start()
     map_->setOutlets(crossings_->isOutlet());
     Info<< endl;
 
-    map_->gather(*this, E_, sigmaU_, state_.nextFiberId());
-    // parallel hook (fiberParallel.H): the checks, global next fiber id
+    // parallel hook (fiberParallel.H): the checks (before a gather meets a
+    // fiber cut by the decomposition), the global next fiber id
     state_.nextFiberId() = fiberParallel::start
     (
-        *this, properties_(), contact_->active(),
-        max(state_.nextFiberId(), label(map_->fibers().nextId))
+        *this, properties_(), contact_->active(), state_.nextFiberId()
     );
-    map_->fibers().nextId = state_.nextFiberId();
+    map_->gather(*this, E_, sigmaU_, state_.nextFiberId());
     contacts_.reset
     (
         new fiberContactManager(name(), *contact_, *friction_, *wall_)

@@ -271,8 +271,9 @@ bad  wallNotDict         'wallWith wallPatches' \
      'Keyword wall' 'is not a dictionary' 'wallPatches'
 
 # the function object
-bad  functionObjectParallel -b fo 'decomposePar >log.decomposePar 2>&1; run="mpirun --oversubscribe -np 2 pimpleFoam -parallel"' \
-     'does not run in parallel' 'fiberCloud' 'serially'
+# (fiber 0 moved onto the cut at x = 1 mm of the decomposition: it stops)
+bad  functionObjectParallel -b fo 'awk -F, -v OFS=, "\$1 == \"0\" { \$2 += 0.0003 } 1" constant/fibers.csv >f.csv; mv f.csv constant/fibers.csv; fiberSeed >log.fiberSeed 2>&1; decomposePar >log.decomposePar 2>&1; run="mpirun --oversubscribe -np 2 pimpleFoam -parallel"' \
+     'segments on more than one processor' 'fiber 0 on processors 0 and 1' 'run serially'
 # (pimpleFoam itself stops on the NaN by SIGFPE in its Courant number before
 # the function objects start; without the trap the live provider names it)
 bad  liveNaNU -b fo '"$PYTHON" "$setup" flow nanU --pimple --format binary --nan 0:3; cp nanU/0/U 0/U; rm -r nanU; run="env FOAM_SIGFPE=false pimpleFoam"' \

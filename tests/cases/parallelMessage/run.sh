@@ -1,24 +1,38 @@
 #!/bin/bash
-# fiberFoam -parallel stops at once with an explicit message (parallel runs
-# are not supported yet), exit status non-zero, before reading the case.
+# fiberFoam -parallel (mpirun, 2 ranks) with contacts stops at the start with
+# an explicit message (contacts across processors need halo segments, not
+# built yet: docs/parallel.md), exit status non-zero, before the time loop.
+# (A fiber cut by the decomposition or carried onto a processor face:
+# tests/cases/parallelJefferyOrbit.)
 # A rotational cyclic pair (a 90 degree sector) runs (the chains are unwrapped
 # by rigid transforms, see tests/cases/rotationalCyclic), but not with the
 # contact model (no neighbour search across it: a message); a cyclicAMI pair
 # stops with a message naming the patch.
 . "$(dirname "$0")/../caseFunctions.sh" "$1"
 
-requireTools blockMesh foamDictionary fiberSeed fiberFoam
+requireTools blockMesh foamDictionary fiberSeed fiberFoam decomposePar mpirun
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 rm -rf "$runDir" && mkdir -p "$runDir"
 "$PYTHON" "$testDir/../outlet/setup.py" "$runDir" "$testDir/../fiberCases" || fail "setup.py"
 cd "$runDir" || fail "no case"
 runStep blockMesh
 runStep fiberSeed
-if fiberFoam -parallel >log.fiberFoam 2>&1
+cat > system/decomposeParDict <<'DICT'
+FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
+numberOfSubdomains 2;
+method          simple;
+coeffs          { n (2 1 1); }
+DICT
+runStep decomposePar
+foamDictionary -entry contact -set \
+    "{ model excludedVolume; excludedVolumeCoeffs { nu 1; shearRateRef 1; } }" \
+    constant/fiberCloudProperties >/dev/null || fail "could not set the contact model"
+if mpirun --oversubscribe -np 2 fiberFoam -parallel >log.fiberFoam 2>&1
 then
-    fail "fiberFoam -parallel exited with status 0"
+    fail "fiberFoam -parallel ran with contacts"
 fi
-grep -q "parallel runs are not supported yet" log.fiberFoam \
-    || { cat log.fiberFoam 1>&2; fail "no explicit message from fiberFoam -parallel"; }
+grep -q "contacts (keyword contact) do not run in parallel yet" log.fiberFoam \
+    || { cat log.fiberFoam 1>&2; fail "no explicit message for contacts in parallel"; }
 grep -q "Starting time loop" log.fiberFoam && fail "fiberFoam -parallel started the time loop"
 
 freshCase "$FIBERFOAM_DIR/tutorials/fibersInBox"
