@@ -911,6 +911,22 @@ int main(int argc, char *argv[])
         " pathlines through control volumes of a fiber run"
         " (system/fiberFitCIDict)."
     );
+    // The fit reads the run's records (postProcessing, written by the
+    // master of a parallel run) and the whole flow: serial only. Say so
+    // before MPI starts rather than argList::noParallel()'s generic
+    // "invalid option"
+    for (int argi = 1; argi < argc; ++argi)
+    {
+        if (std::string(argv[argi]) == "-parallel")
+        {
+            FatalErrorInFunction
+                << "fiberFitCI does not run in parallel: run it without"
+                << " -parallel on the case (a parallel fiber run writes its"
+                << " records into the case's postProcessing; reconstructPar"
+                << " the flow case it reads if it is decomposed)"
+                << exit(FatalError);
+        }
+    }
     argList::noParallel();
     argList::addOption("dict", "file", "Alternative fiberFitCIDict");
 

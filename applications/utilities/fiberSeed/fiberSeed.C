@@ -308,6 +308,22 @@ int main(int argc, char *argv[])
         "Write the fiber cloud at the start time: from a CSV of hinges, or"
         " non-overlapping random fibers in a box, cylinder or cellZone."
     );
+    // Seeding runs on the undecomposed case (the seeders need the whole
+    // mesh and every fiber placed so far); decomposePar then carries the
+    // cloud to the processors (docs/parallel.md). Say so before MPI starts
+    // rather than argList::noParallel()'s generic "invalid option"
+    for (int argi = 1; argi < argc; ++argi)
+    {
+        if (std::string(argv[argi]) == "-parallel")
+        {
+            FatalErrorInFunction
+                << "fiberSeed does not run in parallel: seed the"
+                << " undecomposed case (fiberSeed without -parallel), then"
+                << " decomposePar, which carries the cloud (lagrangian/"
+                << "fiberCloud with all its fields) to the processors"
+                << " (docs/parallel.md)" << exit(FatalError);
+        }
+    }
     argList::noParallel();
     argList::addOption("dict", "file", "Alternative fiberSeedDict");
 
