@@ -39,8 +39,8 @@ Description
     particle fields v, w, vHist, wHist, hasHistory, family, familyIndex,
     status and fiberCloudState); the flow is sampled at the cloud's clock,
     so a restart from a binary write reproduces the uninterrupted run bit
-    for bit, in steady and unsteady flows. Not in this build: parallel
-    runs (fiberFoam -parallel stops with a message).
+    for bit, in steady and unsteady flows. In parallel each processor
+    solves the fibers its cells hold (fiberParallel.H, docs/parallel.md).
 
 Usage
     constant/fiberCloudProperties:
