@@ -583,14 +583,8 @@ void Foam::fiberCloud::step(const scalar t0, const scalar dt)
         {
             dtControl_->beforeFiber(all, f);
         }
-        const label nOut = flowProvider_->nOutside();
-        const fiberCore::SolveStatus st =
-            stepper_->stepFiber(all, f, flow, t0, dt, loads);
-        // parallel hook (fiberParallel.H): samples on this processor
-        fiberParallel::checkSamples
-        (
-            nOut, flowProvider_->nOutside(), all.id[f], t0, name()
-        );
+        const fiberCore::SolveStatus st = fiberParallel::stepFiber  // hook
+            (*stepper_, all, f, flow, t0, dt, loads, flowProvider_());
         if (dtControl_->active())
         {
             dtControl_->afterFiber(all, f);

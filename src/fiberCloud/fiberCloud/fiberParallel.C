@@ -9,6 +9,7 @@
 #include "HashSet.H"
 #include "Map.H"
 #include "frozen.H"
+#include "flowProviderModel.H"
 #include "coreVectors.H"
 #include <algorithm>
 
@@ -276,21 +277,29 @@ void Foam::fiberParallel::checkProcessorFace
 }
 
 
-void Foam::fiberParallel::checkSamples
+fiberCore::SolveStatus Foam::fiberParallel::stepFiber
 (
-    const label before,
-    const label after,
-    const long fiberId,
+    fiberCore::FiberStepper& stepper,
+    fiberCore::FiberSet& all,
+    const int f,
+    const fiberCore::FlowField& flow,
     const scalar t0,
-    const word& cloudName
+    const scalar dt,
+    const fiberCore::SegmentLoads* loads,
+    const flowProviderModel& provider
 )
 {
+    const label before = provider.nOutside();
+    const fiberCore::SolveStatus st =
+        stepper.stepFiber(all, f, flow, t0, dt, loads);
+    const label after = provider.nOutside();
     if (!Pstream::parRun() || after == before)
     {
-        return;
+        return st;
     }
+    const long fiberId = all.id[f];
     FatalErrorInFunction
-        << "Fiber " << fiberId << " of cloud " << cloudName << ", step from"
+        << "Fiber " << fiberId << ", step from"
         << " time " << t0 << ": " << after - before << " flow samples lie"
         << " outside the flow mesh of processor " << Pstream::myProcNo()
         << " (beyond a processor boundary, or outside the domain)." << nl
@@ -298,6 +307,7 @@ void Foam::fiberParallel::checkSamples
         << " (docs/parallel.md): decompose so that each fiber stays away"
         << " from the processor boundaries, or run serially"
         << exit(FatalError);
+    return st;
 }
 
 

@@ -17,7 +17,7 @@ Description
       - a segment whose tracking reaches a processor face in scatter (it
         would enter the neighbour's cells: checkProcessorFace);
       - a flow sample of a fiber outside its processor's flow mesh
-        (checkSamples: beyond a processor face, or outside the domain);
+        (stepFiber: beyond a processor face, or outside the domain);
       - contacts (the neighbour search needs halo segments of the
         neighbour processors) and crossing planes (the records need the
         fibers' centres on one processor): at the start.
@@ -47,10 +47,13 @@ SourceFiles
 #include "fiberCrossingRecords.H"
 #include "state/FiberSet.H"
 #include "breakage/HingeBreakage.H"
+#include "integrate/FiberStepper.H"
 #include <vector>
 
 namespace Foam
 {
+class flowProviderModel;
+
 namespace fiberParallel
 {
 
@@ -80,15 +83,19 @@ void checkProcessorFace
     const point& c
 );
 
-//- After a fiber's step: stop if its flow samples left the processor's
-//  flow mesh (the provider's outside counter went from before to after)
-void checkSamples
+//- The core's step of fiber f (stepper.stepFiber); in a parallel run
+//  stop if its flow samples left the processor's flow mesh (the
+//  provider's outside counter went up)
+fiberCore::SolveStatus stepFiber
 (
-    const label before,
-    const label after,
-    const long fiberId,
+    fiberCore::FiberStepper& stepper,
+    fiberCore::FiberSet& all,
+    const int f,
+    const fiberCore::FlowField& flow,
     const scalar t0,
-    const word& cloudName
+    const scalar dt,
+    const fiberCore::SegmentLoads* loads,
+    const flowProviderModel& provider
 );
 
 //- The progress counts over all processors
