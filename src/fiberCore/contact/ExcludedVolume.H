@@ -59,6 +59,16 @@ struct ExcludedVolume
     //- Shifted force magnitude at gap ratio h (>= 0; finite for h >= -2)
     double force(double h) const;
 
+    //- Stiffness -dF/d|G| = (B_ev/a) A_ev exp(-B_ev h) [N/m] at gap ratio h
+    //  (0 beyond the cut-off)
+    double stiffness(double h, double a) const;
+
+    //- Implicit contacts: the larger of the tangent stiffness at h and the
+    //  secant stiffness over a predicted approach dh >= 0 (in units of a):
+    //  (F(h - dh) - F(h))/(a dh). The law is convex, so the secant is the
+    //  larger: a pair closing fast meets the force it will reach
+    double responseStiffness(double h, double dh, double a) const;
+
     //- Overlap delta = -a h at which the force equals F (F >= 0)
     double overlapUnderLoad(double F, double a) const;
 

@@ -138,20 +138,52 @@ fiberCore::PairContact fiberCore::pairContact
 
     pc.fN = par.ev.force(h);
     pc.force = pc.fN*pc.n;
+    const Vector3 dv =
+        (vA + wA.cross(pc.point - A.x0))
+      - (vB + wB.cross(pc.point - B.x0));
+    // Implicit: the stiffness over the approach of one step at the last
+    // step's rates (dv.n > 0: closing)
+    pc.kN = par.implicit
+      ? par.ev.responseStiffness(h, std::max(dv.dot(pc.n), 0.0)*par.dt/a, a)
+      : par.ev.stiffness(h, a);
+    if (par.implicit)
+    {
+        // The normal turns by the tangential relative move over |G|; the
+        // force F n then changes by F/|G| times that move (|G| >= a: at
+        // deep overlap the turn is bounded by the contact's own size)
+        pc.kT = pc.fN/std::max(dist, a);
+    }
 
     if (par.hasFriction())
     {
-        const Vector3 dv =
-            (vA + wA.cross(pc.point - A.x0))
-          - (vB + wB.cross(pc.point - B.x0));
-        Vector3 f;
-        if (par.frictionForce(pc.fN, pc.n, dv, f))
+        if (par.implicit)
         {
-            // Friction on A opposes A's slip; B gets the opposite
-            pc.force += f;
+            pc.cT = par.frictionCoefficient(pc.fN, pc.n, dv);
+        }
+        else
+        {
+            Vector3 f;
+            if (par.frictionForce(pc.fN, pc.n, dv, f))
+            {
+                // Friction on A opposes A's slip; B gets the opposite
+                pc.force += f;
+            }
         }
     }
     return pc;
+}
+
+
+fiberCore::Matrix3 fiberCore::contactResponse
+(
+    const PairContact& pc,
+    const double dt,
+    const double factor
+)
+{
+    const Matrix3 nn = pc.n*pc.n.transpose();
+    return factor
+       *(dt*pc.kN*nn + (dt*pc.kT + pc.cT)*(Matrix3::Identity() - nn));
 }
 
 
@@ -187,6 +219,25 @@ int fiberCore::addContactLoads
             // Arms about each start hinge; B's arm uses its shifted hinge
             loads.add(pr.i, pc.point - A.x0, -pc.force);
             loads.add(pr.j, pc.point - B.x0, pc.force);
+            if (par.implicit)
+            {
+                // Both sides respond to their own velocity at the point
+                // relative to the pair's mean there (the partner's rate
+                // of this step is estimated as mirror image of the own
+                // about the last step's mean: factor 2)
+                const Vector3 rA = pc.point - A.x0;
+                const Vector3 rB = pc.point - B.x0;
+                const Vector3 uRef = moving
+                  ? Vector3
+                    (
+                        0.5*(v[pr.i] + w[pr.i].cross(rA)
+                      + v[pr.j] + w[pr.j].cross(rB))
+                    )
+                  : zero;
+                const Matrix3 C = contactResponse(pc, par.dt, 2.0);
+                loads.addResponse(pr.i, rA, C, uRef);
+                loads.addResponse(pr.j, rB, C, uRef);
+            }
             if (largest && pc.fN > largest->fN)
             {
                 *largest = {pc.fN, pr.i, pr.j};

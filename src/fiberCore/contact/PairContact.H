@@ -66,10 +66,15 @@ Usage
 #include "neighbour/NeighbourPair.H"
 #include "geometry/PlanarMode.H"
 
+#include <algorithm>
 #include <vector>
 
 namespace fiberCore
 {
+
+//- Unit vector normal to p (deterministic)
+Vector3 anyNormal(const Vector3& p);
+
 
 struct ContactParameters
 {
@@ -88,6 +93,17 @@ struct ContactParameters
 
     //- 2-D planar mode: contact normals in the plane (off by default)
     PlanarMode planar;
+
+    //- Implicit contacts (docs/core-contact.md "Implicit contacts"): the
+    //  normal force linearised in the segments' rates of the step
+    //  (backward Euler, coefficient dt dF/dgap) and friction semi-implicit
+    //  (secant coefficient of the last step's slip), both as a response
+    //  in SegmentLoads for the partner's rates estimated by the pair's
+    //  mean rate of the last step. Off: the explicit treatment
+    bool implicit = false;
+
+    //- The step the response is built for [s] (implicit only)
+    double dt = 0.0;
 
     //- Contacts carry friction
     bool hasFriction() const
@@ -110,6 +126,30 @@ struct ContactParameters
         return friction
             ? friction->force(fN, dvt, f)
             : regularisedCoulomb(mu, epsV, fN, dvt, f);
+    }
+
+    //- Semi-implicit friction: the secant coefficient |f|/|dv_t| of the
+    //  law at the slip of dv [N s/m]; at zero slip the slope at a probe
+    //  slip of 1e-9 epsV (regularised Coulomb: mu fN/epsV)
+    double frictionCoefficient
+    (
+        const double fN,
+        const Vector3& n,
+        const Vector3& dv
+    ) const
+    {
+        Vector3 dvt = dv - dv.dot(n)*n;
+        double s = dvt.norm();
+        if (!(s > 0.0))
+        {
+            s = std::max(1e-9*epsV, 1e-300);
+            dvt = s*anyNormal(n);
+        }
+        Vector3 f;
+        const bool on = friction
+            ? friction->force(fN, dvt, f)
+            : regularisedCoulomb(mu, epsV, fN, dvt, f);
+        return on ? f.norm()/s : 0.0;
     }
 
     //- The documented defaults (see ExcludedVolume::defaults)
@@ -136,12 +176,26 @@ struct PairContact
     double fN = 0.0;
 
     //- Total force on B (normal + friction) [N]; A receives -force
+    //  (implicit: the normal force only)
     Vector3 force = Vector3::Zero();
+
+    //- Normal stiffness -dF/d|G| [N/m]
+    double kN = 0.0;
+
+    //- Implicit: the geometric (tangential) stiffness F/|G| [N/m] of the
+    //  turning normal, taken with a positive sign (docs/core-contact.md)
+    double kT = 0.0;
+
+    //- Implicit friction: secant coefficient |f|/|dv_t| at the slip of
+    //  the given rates [N s/m] (0: none or explicit)
+    double cT = 0.0;
 };
 
+//- The response coefficient matrix of a contact for a step dt (implicit):
+//  factor (dt kN n n^T + (dt kT + cT) (I - n n)); factor 2 for a pair (Jacobi
+//  estimate of the partner), 1 against a wall
+Matrix3 contactResponse(const PairContact& pc, double dt, double factor);
 
-//- Unit vector normal to p (deterministic)
-Vector3 anyNormal(const Vector3& p);
 
 //- Planar mode: the in-plane contact normal (from A to B) of two segments
 //  whose axes cross, at arc lengths sA, sB (coplanar, or in projection
@@ -187,6 +241,11 @@ struct LargestContact
     int i = -1;
     int j = -1;
 };
+
+//- Implicit (par.implicit): loads.resetResponse must have been called; the
+//  response of each pair, 2 (dt kN n n + cT (I - n n)), acts on each
+//  segment's velocity at the contact point relative to the pair's mean
+//  velocity there in v, w (the last step's rates)
 
 int addContactLoads
 (

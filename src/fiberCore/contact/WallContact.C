@@ -35,14 +35,28 @@ fiberCore::PairContact fiberCore::wallPlaneContact
     pc.point = x + cp.G;
     pc.fN = par.ev.force(h);
     pc.force = pc.fN*wall.normal;
+    // (behind the plane the push is constant: no stiffness; implicit: over
+    // the approach of one step at the last step's rates)
+    const Vector3 dv = vA + wA.cross(pc.point - A.x0) - wall.velocity;
+    const double dh = std::max(-dv.dot(pc.n), 0.0)*par.dt/A.a;
+    pc.kN = d > 0.0
+      ? (par.implicit ? par.ev.responseStiffness(h, dh, A.a)
+          : par.ev.stiffness(h, A.a))
+      : 0.0;
 
     if (par.hasFriction())
     {
-        const Vector3 dv = vA + wA.cross(pc.point - A.x0);
-        Vector3 f;
-        if (par.frictionForce(pc.fN, pc.n, dv, f))
+        if (par.implicit)
         {
-            pc.force -= f;
+            pc.cT = par.frictionCoefficient(pc.fN, pc.n, dv);
+        }
+        else
+        {
+            Vector3 f;
+            if (par.frictionForce(pc.fN, pc.n, dv, f))
+            {
+                pc.force -= f;
+            }
         }
     }
     return pc;
@@ -76,6 +90,11 @@ int fiberCore::addWallLoads
             {
                 ++nActive;
                 loads.add(k, pc.point - A.x0, pc.force);
+                if (par.implicit)
+                {
+                    loads.addResponse(k, pc.point - A.x0,
+                        contactResponse(pc, par.dt, 1.0), wall.velocity);
+                }
             }
         }
 
@@ -99,6 +118,11 @@ int fiberCore::addWallLoads
             {
                 ++nActive;
                 loads.add(k, pc.point - A.x0, -pc.force);
+                if (par.implicit)
+                {
+                    loads.addResponse(k, pc.point - A.x0,
+                        contactResponse(pc, par.dt, 1.0), zero);
+                }
             }
         }
     }

@@ -40,6 +40,10 @@ struct WallPlane
 
     //- Unit normal, pointing into the fluid
     Vector3 normal;
+
+    //- Velocity of the wall [m/s] (its motion in its own plane, e.g. a
+    //  Couette wall; the friction law and the implicit response use it)
+    Vector3 velocity = Vector3::Zero();
 };
 
 
@@ -55,7 +59,10 @@ PairContact wallPlaneContact
 
 //- Add the wall-face and wall-edge contact forces on all segments to
 //  loads; v, w as in addContactLoads (empty: no friction). Returns the
-//  number of active contacts.
+//  number of active contacts. Implicit (par.implicit, loads.resetResponse
+//  called): the response dt kN n n + cT (I - n n) on the segment's
+//  velocity at the contact point relative to the wall's (backward Euler,
+//  the wall's motion is known: factor 1)
 int addWallLoads
 (
     const std::vector<Segment>& segments,

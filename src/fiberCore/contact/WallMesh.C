@@ -71,13 +71,32 @@ fiberCore::PairContact pointContact
     pc.point = q;
     pc.fN = par.ev.force(h);
     pc.force = pc.fN*n;
+    const Vector3 dv = vA + wA.cross(q - A.x0);
+    pc.kN = par.implicit
+      ? par.ev.responseStiffness
+        (
+            h, std::max(-dv.dot(n), 0.0)*par.dt/A.a, A.a
+        )
+      : par.ev.stiffness(h, A.a);
+    if (par.implicit)
+    {
+        // (the normal to an edge or vertex turns with the move, as for a
+        // pair: PairContact::kT)
+        pc.kT = pc.fN/std::max(d, A.a);
+    }
     if (par.hasFriction())
     {
-        const Vector3 dv = vA + wA.cross(q - A.x0);
-        Vector3 f;
-        if (par.frictionForce(pc.fN, n, dv, f))
+        if (par.implicit)
         {
-            pc.force -= f;
+            pc.cT = par.frictionCoefficient(pc.fN, n, dv);
+        }
+        else
+        {
+            Vector3 f;
+            if (par.frictionForce(pc.fN, n, dv, f))
+            {
+                pc.force -= f;
+            }
         }
     }
     return pc;
@@ -578,6 +597,12 @@ int fiberCore::WallMesh::addLoads
         for (const Contact& c : contacts)
         {
             loads.add(k, c.pc.point - A.x0, c.pc.force);
+            if (par.implicit)
+            {
+                // Backward Euler against the wall at rest (factor 1)
+                loads.addResponse(k, c.pc.point - A.x0,
+                    contactResponse(c.pc, par.dt, 1.0), zero);
+            }
         }
     }
     return nActive;

@@ -46,6 +46,7 @@ void FiberStepper::reserve(int N)
         scratch_.wb.resize(N);
         fF_.resize(N);
         fT_.resize(N);
+        Rh_.resize(N);
     }
 }
 
@@ -117,7 +118,11 @@ SolveStatus FiberStepper::solveAssembled
     {
         sys_.R[i].fF = parts.flow ? fF_[i] : Vector3::Zero();
         sys_.R[i].fT = parts.flow ? fT_[i] : Vector3::Zero();
-        if (parts.flow && loads)
+        if (parts.response && loads && loads->hasResponse())
+        {
+            addResponse(*loads, k0, i, parts);
+        }
+        else if (parts.flow && loads && !loads->hasResponse())
         {
             sys_.Fc[i] = loads->force[k0 + i];
             sys_.Tc[i] = loads->torque[k0 + i];
@@ -164,7 +169,46 @@ SolveStatus FiberStepper::solveAssembled
         v[i] = sys_.v[i];
         w[i] = sys_.w[i];
     }
+    if (parts.response && loads && loads->hasResponse())
+    {
+        // The next solve of this assembly has the hydrodynamic resistance
+        for (int i = 0; i < N; ++i)
+        {
+            sys_.R[i].Rvv = Rh_[i].Rvv;
+            sys_.R[i].Rvw = Rh_[i].Rvw;
+            sys_.R[i].Rwv = Rh_[i].Rwv;
+            sys_.R[i].Rww = Rh_[i].Rww;
+        }
+    }
     return st;
+}
+
+
+void FiberStepper::addResponse
+(
+    const SegmentLoads& loads,
+    const int k0,
+    const int i,
+    const Parts& parts
+)
+{
+    const int k = k0 + i;
+    SegmentResistance& R = sys_.R[i];
+    Rh_[i] = R;
+    R.Rvv += loads.Rvv[k];
+    R.Rvw += loads.Rvw[k];
+    R.Rwv += loads.Rwv[k];
+    R.Rww += loads.Rww[k];
+    sys_.Fc[i] = loads.force[k];
+    sys_.Tc[i] = loads.torque[k];
+    if (parts.vExtrapolated)
+    {
+        // Solve for dr = r - r_x: the response to r_x moves to the loads
+        const Vector3& vx = parts.vExtrapolated[i];
+        const Vector3& wx = parts.wExtrapolated[i];
+        sys_.Fc[i] -= loads.Rvv[k]*vx + loads.Rvw[k]*wx;
+        sys_.Tc[i] -= loads.Rwv[k]*vx + loads.Rww[k]*wx;
+    }
 }
 
 

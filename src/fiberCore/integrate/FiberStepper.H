@@ -122,6 +122,14 @@ public:
         //- Optional: add dt J w to the moments for these angular
         //  velocities (local index), the IMEX correction
         const Vector3* wExtrapolated = nullptr;
+
+        //- Implicit contacts (SegmentLoads::hasResponse): the loads and
+        //  their linearised response (added to the resistance) in this
+        //  solve, whatever flow says. With vExtrapolated (and
+        //  wExtrapolated) the solve is for the correction dr to those
+        //  rates: the loads less the response to them
+        bool response = false;
+        const Vector3* vExtrapolated = nullptr;
     };
 
     FiberStepper
@@ -258,9 +266,18 @@ private:
 
     //- Flow part of the resistance of the assembled fiber
     std::vector<Vector3> fF_, fT_;
+
+    //- The hydrodynamic resistance matrices while a contact response is
+    //  added to sys_.R (restored after that solve)
+    std::vector<SegmentResistance> Rh_;
     double etaRef_ = 1;
 
     void reserve(int N);
+
+    //- Segment i (global k0 + i) of the assembled fiber: the loads and
+    //  their response into sys_ (Parts::response)
+    void addResponse(const SegmentLoads& loads, int k0, int i,
+        const Parts& parts);
 
     //- Sample the flow and fill sys_ with fiber f's resistances
     void assemble(const FiberSet& fibers, int f, const FlowField& flow,

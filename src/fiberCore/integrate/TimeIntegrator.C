@@ -41,6 +41,7 @@ SolveStatus TimeIntegrator::oneSolve
 
     FiberStepper::Parts parts;
     parts.dtImplicit = bending.active && bending.implicit ? dt : 0;
+    parts.response = loads && loads->hasResponse();
     const SolveStatus st = stepper.solveRates(fibers, f, flow, t, loads,
         parts, sc.va.data(), sc.wa.data());
     if (!st.ok())
@@ -96,9 +97,13 @@ SolveStatus AdamsBashforth2Integrator::imex
     Vector3* v = &fibers.v[k0];
     Vector3* w = &fibers.w[k0];
 
-    // AB2 on flow + loads
+    // AB2 on flow + loads (implicit contacts: on the flow, and on explicit
+    // bending)
+    const HingeBending& bending = stepper.settings().bending;
+    const bool bendImplicit = bending.active && bending.implicit;
+    const bool response = loads && loads->hasResponse();
     FiberStepper::Parts parts;
-    parts.bending = false;
+    parts.bending = !bendImplicit;
     SolveStatus st = stepper.solveRates(fibers, f, flow, t, loads, parts,
         sc.va.data(), sc.wa.data());
     const double maxRes = st.constraintResidual;
@@ -113,12 +118,17 @@ SolveStatus AdamsBashforth2Integrator::imex
     }
 
     // Backward Euler on bending, the same resistance matrix:
-    // (A - dt J) dr = b_bend + dt J r_x
+    // (A - dt J) dr = b_bend + dt J r_x; implicit contacts also backward
+    // Euler: (A - dt J + R_c) dr = ... + F_c - R_c r_x
     FiberStepper::Parts pb;
     pb.flow = false;
-    pb.dtImplicit = dt;
+    pb.bending = bendImplicit;
+    pb.dtImplicit = bendImplicit ? dt : 0;
     pb.wExtrapolated = sc.wb.data();
-    st = stepper.solveAssembled(fibers, f, nullptr, pb, v, w);
+    pb.response = response;
+    pb.vExtrapolated = response ? sc.vb.data() : nullptr;
+    st = stepper.solveAssembled(fibers, f, response ? loads : nullptr, pb,
+        v, w);
     st.constraintResidual = std::max(maxRes, st.constraintResidual);
     if (!st.ok())
     {
@@ -158,7 +168,9 @@ SolveStatus AdamsBashforth2Integrator::advance
     const double beta0 = hist ? (q == 1.0 ? 1.5 : 1.0 + 0.5*q) : 1.0;
     const double beta1 = hist ? (q == 1.0 ? -0.5 : -0.5*q) : 0.0;
 
-    const SolveStatus st = bending.active && bending.implicit
+    // (implicit contacts: backward Euler in the IMEX step's second solve)
+    const bool response = loads && loads->hasResponse();
+    const SolveStatus st = (bending.active && bending.implicit) || response
         ? imex(stepper, fibers, f, flow, t, dt, loads, beta0, beta1)
         : oneSolve(stepper, fibers, f, flow, t, dt, loads, beta0, beta1);
     if (!st.ok())
