@@ -404,7 +404,7 @@ void Foam::fiberCloud::start()
     }
     contacts_->start
     (
-        map_->fibers(), state_.lRef(), state_.etaRef(), shifts,
+        map_->fibers(), state_.lRef(), state_.LRef(), state_.etaRef(), shifts,
         map_->rotational()
     );
     guard_->start
@@ -486,7 +486,7 @@ void Foam::fiberCloud::contactViscosity()
 }
 
 
-void Foam::fiberCloud::contactLoads()
+void Foam::fiberCloud::contactLoads(const scalar dt)
 {
     contacts_->updateFamilies
     (
@@ -494,9 +494,10 @@ void Foam::fiberCloud::contactLoads()
     );
     contacts_->computeLoads
     (
-        map_->fibers(), map_->family(), map_->familyIndex()
+        map_->fibers(), map_->family(), map_->familyIndex(), dt
     );
     guard_->checkOverlap(map_->fibers(), *contact_, state_.time());
+    contacts_->reportLargest(map_->fibers(), state_.time());
     if (dtControl_->active())
     {
         dtControl_->contactLoad(contact_->largest().fN, guard_->forceBound());
@@ -708,7 +709,7 @@ void Foam::fiberCloud::fiberStep(const scalar t0, const scalar dt)
     if (contacts_->active())
     {
         tp = profile_.start();
-        contactLoads();
+        contactLoads(dt);
         profile_.stop(fiberProfile::contacts, tp);
     }
     step(t0, dt);
@@ -755,6 +756,7 @@ void Foam::fiberCloud::report(const label nSub, const label removedBefore)
         c.nFibers = nFibersNow_ - (state_.nRemoved() - removedBefore);
         c.nSegments = nSegmentsNow_;
         c.nContacts = contacts_->nContacts();
+        c.nFiberContacts = contacts_->nFiberContacts();
         c.nWallContacts = wall_->active() ? contacts_->nWallContacts() : -1;
         c.nListBuilds = contacts_->nBuilds();
         c.nBroken = state_.nBroken();

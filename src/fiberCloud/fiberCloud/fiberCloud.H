@@ -277,7 +277,7 @@ class fiberCloud
         void fiberStep(const scalar t0, const scalar dt);
 
         //- The contact and wall loads of the current geometry
-        void contactLoads();
+        void contactLoads(const scalar dt);
 
         //- The flow's viscosity on the fibers at the start: the contact
         //  law's reference (unless the law has its own), with a warning

@@ -59,6 +59,7 @@ Foam::fiberCloudState::fiberCloudState
     nBroken_(0),
     nRemoved_(0),
     lRef_(0),
+    LRef_(0),
     etaRef_(0),
     time_(mesh.time().value()),
     lastDeltaT_(mesh.time().deltaTValue()),
@@ -92,6 +93,8 @@ void Foam::fiberCloudState::read()
     nBroken_ = state.get<label>("nBroken");
     nRemoved_ = state.get<label>("nRemoved");
     lRef_ = state.get<scalar>("lRef");
+    // (older states have none: the longest fiber of the restart)
+    state.readIfPresent("LRef", LRef_);
     // (older states have none: the contact law then samples the flow again)
     state.readIfPresent("etaRef", etaRef_);
     // The clock (written by this build; older states have none)
@@ -139,6 +142,7 @@ void Foam::fiberCloudState::write() const
     state.add("nBroken", nBroken_);
     state.add("nRemoved", nRemoved_);
     state.add("lRef", lRef_);
+    state.add("LRef", LRef_);
     state.add("etaRef", etaRef_);
     state.add("time", time_);
     state.add("deltaT", lastDeltaT_);

@@ -67,6 +67,10 @@ class fiberCloudState
         //  yet set)
         scalar lRef_;
 
+        //- Reference fiber length of the contact force scale [m] (0: not
+        //  yet set)
+        scalar LRef_;
+
         //- Reference dynamic viscosity of the contact defaults [Pa s]: the
         //  flow's on the fibers at the first start (0: not yet set)
         scalar etaRef_;
@@ -152,6 +156,11 @@ public:
             scalar& lRef()
             {
                 return lRef_;
+            }
+
+            scalar& LRef()
+            {
+                return LRef_;
             }
 
             scalar& etaRef()

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "fiberContactManager.H"
+#include <algorithm>
 #include "contactModel.H"
 #include "frictionModel.H"
 #include "wallModel.H"
@@ -25,7 +26,10 @@ Foam::fiberContactManager::fiberContactManager
     friction_(friction),
     wall_(wall),
     nContacts_(0),
+    nFiberContacts_(0),
     nWallContacts_(0),
+    maxLoad_(0),
+    reportedLoad_(0),
     nExcluded_(1)
 {}
 
@@ -98,6 +102,7 @@ void Foam::fiberContactManager::start
 (
     const fiberCore::FiberSet& all,
     scalar& lRef,
+    scalar& LRef,
     const scalar etaRef,
     const UList<periodicTransform>& shifts,
     const bool rotational
@@ -125,6 +130,15 @@ void Foam::fiberContactManager::start
     {
         lRef = lMax;
     }
+    if (LRef <= 0)
+    {
+        // The longest fiber at the first start (kept across restarts)
+        for (int f = 0; f < all.nFibers(); ++f)
+        {
+            LRef = max(LRef, scalar(all.contourLength(f)));
+        }
+    }
+    contact_.setFiberLength(LRef);
     contact_.start(lRef, etaRef, friction_);
     const fiberCore::ContactParameters& par = contact_.parameters();
     const scalar cutoff = par.ev.cutoffDistance(aMax, aMax, aMax);
@@ -211,7 +225,8 @@ void Foam::fiberContactManager::computeLoads
 (
     const fiberCore::FiberSet& all,
     const std::vector<label>& family,
-    const std::vector<label>& familyIndex
+    const std::vector<label>& familyIndex,
+    const scalar dt
 )
 {
     // A family is one fiber for the neighbour search
@@ -237,14 +252,38 @@ void Foam::fiberContactManager::computeLoads
     }
 
     loads_.reset(all.nSegments());
+    contact_.setStep(dt);
+    const bool implicit = contact_.parameters().implicit;
+    if (implicit)
+    {
+        loads_.resetResponse(all.nSegments());
+    }
+    // (the last step's rates: friction, and the implicit response's
+    // reference and approach)
     static const std::vector<fiberCore::Vector3> atRest;
-    const bool fr = friction_.active();
-    const std::vector<fiberCore::Vector3>& v = fr ? all.v : atRest;
-    const std::vector<fiberCore::Vector3>& w = fr ? all.w : atRest;
+    const bool moving = friction_.active() || implicit;
+    const std::vector<fiberCore::Vector3>& v = moving ? all.v : atRest;
+    const std::vector<fiberCore::Vector3>& w = moving ? all.w : atRest;
     nContacts_ = contact_.addLoads(segments_, v, w, verlet_->pairs(), loads_);
     nWallContacts_ = wall_.active()
         ? wall_.contactLoads(segments_, v, w, contact_.parameters(), loads_)
         : 0;
+
+    // Fiber pairs (a family counts as its pre-split fiber)
+    fiberPairs_.clear();
+    const std::vector<fiberCore::NeighbourPair>& pairs = verlet_->pairs();
+    for (const int k : contact_.activePairs())
+    {
+        const int fi = ids_[pairs[k].i].fiber;
+        const int fj = ids_[pairs[k].j].fiber;
+        fiberPairs_.emplace_back(std::min(fi, fj), std::max(fi, fj));
+    }
+    std::sort(fiberPairs_.begin(), fiberPairs_.end());
+    nFiberContacts_ = label
+    (
+        std::unique(fiberPairs_.begin(), fiberPairs_.end())
+      - fiberPairs_.begin()
+    );
 }
 
 
@@ -291,6 +330,34 @@ void Foam::fiberContactManager::joinFamilies
             }
         }
     }
+}
+
+
+void Foam::fiberContactManager::reportLargest
+(
+    const fiberCore::FiberSet& all,
+    const scalar time
+)
+{
+    const fiberCore::LargestContact& c = contact_.largest();
+    maxLoad_ = max(maxLoad_, scalar(c.fN));
+    if (c.fN <= 1.25*reportedLoad_ || c.i < 0)
+    {
+        return;
+    }
+    reportedLoad_ = c.fN;
+    const fiberCore::ContactParameters& par = contact_.parameters();
+    const int fi = all.fiberOf(c.i);
+    const int fj = all.fiberOf(c.j);
+    const scalar a = 0.5*max(all.material[fi].d, all.material[fj].d);
+    const scalar L = max(all.contourLength(fi), all.contourLength(fj));
+    const scalar delta = par.ev.overlapUnderLoad(c.fN, a);
+    Info<< "fiberCloud " << cloudName_ << ": time " << time
+        << ": largest pair load so far " << c.fN << " N (" << c.fN/par.ev.Aev
+        << " Aev, " << c.fN/max(VSMALL, contact_.etaUsed()*contact_.shearRateRef()*sqr(L))
+        << " eta shearRateRef L^2), overlap " << delta << " m ("
+        << delta/a << " a), fibers " << label(all.id[fi]) << " and "
+        << label(all.id[fj]) << endl;
 }
 
 

@@ -74,9 +74,18 @@ class fiberContactManager
         std::vector<fiberCore::Segment> segments_;
         std::vector<fiberCore::SegmentId> ids_;
 
-        //- Fiber-pair and wall contacts of the last step
+        //- Segment pairs inside the cut-off, the fiber pairs they join, and
+        //  wall contacts of the last step
         label nContacts_;
+        label nFiberContacts_;
         label nWallContacts_;
+
+        //- Workspace: the fiber pairs of the active segment pairs
+        std::vector<std::pair<int, int>> fiberPairs_;
+
+        //- The largest pair load of the run so far, and the last reported
+        scalar maxLoad_;
+        scalar reportedLoad_;
 
         //- Per segment: the family it joins if its fiber is cut now
         std::vector<label> joinFamily_;
@@ -117,12 +126,14 @@ public:
     // Member Functions
 
         //- Start the contact model and the neighbour list for these fibers
-        //  (lRef: the reference segment length, set here when 0; etaRef:
-        //  the flow's reference dynamic viscosity)
+        //  (lRef: the reference segment length, set here when 0; LRef: the
+        //  reference fiber length for the force scale, set here when 0;
+        //  etaRef: the flow's reference dynamic viscosity)
         void start
         (
             const fiberCore::FiberSet& fibers,
             scalar& lRef,
+            scalar& LRef,
             const scalar etaRef,
             const UList<periodicTransform>& shifts,
             const bool rotational
@@ -142,12 +153,14 @@ public:
             std::vector<label>& familyIndex
         ) const;
 
-        //- The contact and wall loads of the current geometry
+        //- The contact and wall loads of the current geometry, for a step
+        //  dt (implicit contacts: their response to the step's rates)
         void computeLoads
         (
             const fiberCore::FiberSet& fibers,
             const std::vector<label>& family,
-            const std::vector<label>& familyIndex
+            const std::vector<label>& familyIndex,
+            const scalar dt
         );
 
         //- The loads for the stepper (null: contacts off)
@@ -174,12 +187,29 @@ public:
             std::vector<label>& familyIndex
         ) const;
 
+        //- Log the largest pair load of the run when it exceeds the last
+        //  logged one by 25 %: the load, in Aev and eta gdotRef L^2, the
+        //  overlap it holds (the deepest pair overlap) and its fibers
+        void reportLargest
+        (
+            const fiberCore::FiberSet& fibers,
+            const scalar time
+        );
+
         //- Rebuild the neighbour list on the next step
         void requestRebuild();
 
+        //- Segment pairs inside the contact cut-off (last step)
         label nContacts() const
         {
             return nContacts_;
+        }
+
+        //- Distinct fiber pairs those join (last step; split families
+        //  count as their pre-split fiber)
+        label nFiberContacts() const
+        {
+            return nFiberContacts_;
         }
 
         label nWallContacts() const

@@ -33,7 +33,8 @@ void Foam::fiberProgressLog::write(const Time& runTime, const counts& c)
     Info<< "fiberCloud " << cloudName_ << ": time " << runTime.timeName()
         << ", fibers " << c.nFibers
         << ", segments " << c.nSegments
-        << ", contacts " << c.nContacts;
+        << ", contacts " << c.nContacts << " (segment pairs in the cut-off, "
+        << c.nFiberContacts << " fiber pairs)";
     if (c.nWallContacts >= 0)
     {
         Info<< " (+ " << c.nWallContacts << " wall)";

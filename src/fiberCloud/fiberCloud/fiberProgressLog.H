@@ -44,7 +44,8 @@ public:
     {
         label nFibers = 0;
         label nSegments = 0;
-        label nContacts = 0;
+        label nContacts = 0;            //!< segment pairs in the cut-off
+        label nFiberContacts = 0;       //!< fiber pairs they join
         label nWallContacts = -1;       //!< -1: no wall model
         label nListBuilds = -1;         //!< -1: no neighbour list
         label nBroken = 0;

@@ -158,30 +158,41 @@ void Foam::fiberStepGuard::contactLimit
     const scalar radius
 )
 {
-    if (!contact.active() || !all.nSegments())
+    if (!contact.active() || !all.nSegments() || contact.parameters().implicit)
     {
+        // (implicit contacts: the stiffness sets no limit; the displacement
+        // per step, overlapLimit, still applies)
         return;
     }
 
-    // The documented rule (docs/core-contact.md): the contact of a
-    // segment of length l_max moving at shearRateRef l_max
+    // The documented rule (docs/core-contact.md "Time-step rule"): the
+    // flow presses fibers together with F ~ 2 pi eta gdot L^2 (the fiber
+    // length: measured up to 1.2-5.5 eta gdot L^2 at 16 %), the stiffness
+    // there is Bev F/a, a segment's drag 3 pi eta l; the pair's relative
+    // mode is stable for dt 2 k/zeta < r:
+    // shearRateRef dt < r 3 l a/(4 Bev L^2)
     scalar lMax = 0;
     scalar aMax = 0;
+    scalar Lmax = 0;
     for (const double l : all.l)
     {
         lMax = max(lMax, l);
     }
-    for (const fiberCore::FiberMaterial& m : all.material)
+    for (int f = 0; f < all.nFibers(); ++f)
     {
-        aMax = max(aMax, 0.5*m.d);
+        aMax = max(aMax, 0.5*all.material[f].d);
+        Lmax = max(Lmax, scalar(all.contourLength(f)));
     }
     const scalar Bev = contact.parameters().ev.Bev;
-    dtContact_ = radius*aMax/(Bev*lMax*contact.shearRateRef());
-    contactWhy_ = "contact stiffness: shearRateRef "
+    dtContact_ =
+        radius*3*lMax*aMax/(4*Bev*sqr(Lmax)*contact.shearRateRef());
+    contactWhy_ = "explicit contact stiffness: shearRateRef "
       + Foam::name(contact.shearRateRef()) + " 1/s, Bev "
       + Foam::name(Bev) + ", largest segment " + Foam::name(lMax)
-      + " m, radius " + Foam::name(aMax) + " m (shearRateRef l dt < "
-      + Foam::name(radius) + " a/Bev)";
+      + " m, longest fiber " + Foam::name(Lmax) + " m, radius "
+      + Foam::name(aMax) + " m (shearRateRef dt < "
+      + Foam::name(radius) + " 3 l a/(4 Bev L^2); treatment implicit"
+      + " lifts it)";
 }
 
 
@@ -198,11 +209,12 @@ void Foam::fiberStepGuard::overlapLimit
     // Ten times the load of a contact that holds the longest fiber still
     // in the strongest shear (beadChain: (3 pi/2) eta gdot L^2, with the
     // largest eta and shear rate sampled or the law's shearRateRef), and
-    // at least ten times the documented scale (3 pi/2) N^2 Aev (a uniform
-    // flow has no shear); the overlap grows only with the log of the load
+    // at least ten times (3 pi/2) Aev (the default Aev = eta gdotRef L^2 is
+    // that load's scale; a uniform flow has no shear); the overlap grows
+    // only with the log of the load. Measured at 16 %: 1.2-5.5 eta gdot
+    // L^2 (docs/core-contact.md section 9)
     scalar Lmax = 0;
     scalar aMax = 0;
-    int Nmax = 0;
     for (int f = 0; f < all.nFibers(); ++f)
     {
         scalar L = 0;
@@ -212,13 +224,12 @@ void Foam::fiberStepGuard::overlapLimit
         }
         Lmax = max(Lmax, L);
         aMax = max(aMax, 0.5*all.material[f].d);
-        Nmax = max(Nmax, all.nSegments(f));
     }
     const scalar c = 1.5*constant::mathematical::pi;
     const scalar gdot = max(gdotRef_, contact.shearRateRef());
     forceBound_ = 10*c*max
     (
-        etaMax_*gdot*sqr(Lmax), sqr(scalar(Nmax))*contact.parameters().ev.Aev
+        etaMax_*gdot*sqr(Lmax), contact.parameters().ev.Aev
     );
     overlapBound_ =
         contact.parameters().ev.overlapUnderLoad(forceBound_, aMax);

@@ -18,8 +18,9 @@ Description
         Lambda_max the fastest bending decay rate of the discrete chain
         (fiberCore::bendingMaxRate) for each fiber's N, shortest segment,
         d, E and the smallest eta sampled on it;
-      - contact stiffness (the documented rule of docs/core-contact.md):
-        shearRateRef l_max dt < r a/B_ev;
+      - explicit contact stiffness (the documented rule of
+        docs/core-contact.md, contact treatment explicit only):
+        shearRateRef dt < r 3 l_max a/(4 B_ev L_max^2);
       - contact displacement per step (docs/model.md "Displacement per
         step"): (gdot L_max/sqrt(3)) dt < h_c a + delta_b, gdot the larger
         of the sampled shear rate and shearRateRef, delta_b the overlap
@@ -42,7 +43,7 @@ Description
       - a segment centre moves less than jumpFraction L relative to the
         flow in one step (advection itself is exact at any step);
       - the largest normal force of the step's pair contacts stays within
-        F_b = 10 max((3 pi/2) eta_max gdot L_max^2, (3 pi/2) N^2 Aev), the
+        F_b = 10 (3 pi/2) max(eta_max gdot L_max^2, Aev), the
         overlap within delta(F_b) (docs/model.md "Overlap bound for a
         per-step guard": fibers seeded crossing, a contact too stiff for
         the step).

@@ -81,7 +81,9 @@ struct ExcludedVolume
 
     //- The documented defaults from the viscosity eta [Pa s], a reference
     //  shear rate gdotRef [1/s] (e.g. wall velocity/gap, flow rate/area^1.5)
-    //  and the segment length l [m]
+    //  and the length L [m] the loads scale with: the FIBER length (the
+    //  flow presses fibers together over their whole length,
+    //  docs/core-contact.md "Defaults")
     static ExcludedVolume defaults(double eta, double gdotRef, double l);
 };
 

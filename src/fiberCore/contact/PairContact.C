@@ -195,9 +195,14 @@ int fiberCore::addContactLoads
     const std::vector<NeighbourPair>& pairs,
     const ContactParameters& par,
     SegmentLoads& loads,
-    LargestContact* largest
+    LargestContact* largest,
+    std::vector<int>* active
 )
 {
+    if (active)
+    {
+        active->clear();
+    }
     const bool moving = !v.empty() && !w.empty();
     const Vector3 zero = Vector3::Zero();
     int nActive = 0;
@@ -216,6 +221,10 @@ int fiberCore::addContactLoads
         if (pc.active)
         {
             ++nActive;
+            if (active)
+            {
+                active->push_back(int(&pr - pairs.data()));
+            }
             // Arms about each start hinge; B's arm uses its shifted hinge
             loads.add(pr.i, pc.point - A.x0, -pc.force);
             loads.add(pr.j, pc.point - B.x0, pc.force);

@@ -255,7 +255,8 @@ int addContactLoads
     const std::vector<NeighbourPair>& pairs,
     const ContactParameters& par,
     SegmentLoads& loads,
-    LargestContact* largest = nullptr
+    LargestContact* largest = nullptr,
+    std::vector<int>* active = nullptr
 );
 
 } // End namespace fiberCore

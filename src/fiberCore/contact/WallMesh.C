@@ -56,7 +56,8 @@ fiberCore::PairContact pointContact
     const Vector3& q,
     const Vector3& n,
     const double d,
-    const fiberCore::ContactParameters& par
+    const fiberCore::ContactParameters& par,
+    const Vector3& uWall
 )
 {
     fiberCore::PairContact pc;
@@ -71,7 +72,7 @@ fiberCore::PairContact pointContact
     pc.point = q;
     pc.fN = par.ev.force(h);
     pc.force = pc.fN*n;
-    const Vector3 dv = vA + wA.cross(q - A.x0);
+    const Vector3 dv = vA + wA.cross(q - A.x0) - uWall;
     pc.kN = par.implicit
       ? par.ev.responseStiffness
         (
@@ -555,15 +556,19 @@ int fiberCore::WallMesh::segmentContacts
     for (const int i : kept_)
     {
         Contact c = eval_[i].c;
+        c.u = velocity_.empty() ? Vector3::Zero() : velocity_[eval_[i].tri];
         if (c.rank == 0)
         {
             // Exactly the wallPlanes law on this face's plane
             const Tri& T = tri_[eval_[i].tri];
-            c.pc = wallPlaneContact(A, v, w, WallPlane{T.P[0], T.n}, par);
+            c.pc = wallPlaneContact(A, v, w, WallPlane{T.P[0], T.n, c.u}, par);
         }
         else
         {
-            c.pc = pointContact(A, v, w, c.pc.sA, c.pc.point, c.pc.n, c.d, par);
+            c.pc = pointContact
+            (
+                A, v, w, c.pc.sA, c.pc.point, c.pc.n, c.d, par, c.u
+            );
         }
         if (c.pc.active)
         {
@@ -571,6 +576,17 @@ int fiberCore::WallMesh::segmentContacts
         }
     }
     return int(out.size());
+}
+
+
+void fiberCore::WallMesh::setVelocities(const std::vector<Vector3>& u)
+{
+    if (!u.empty() && u.size() != tri_.size())
+    {
+        throw std::invalid_argument("WallMesh::setVelocities: one velocity"
+            " per triangle");
+    }
+    velocity_ = u;
 }
 
 
@@ -599,9 +615,9 @@ int fiberCore::WallMesh::addLoads
             loads.add(k, c.pc.point - A.x0, c.pc.force);
             if (par.implicit)
             {
-                // Backward Euler against the wall at rest (factor 1)
+                // Backward Euler against the wall's motion (factor 1)
                 loads.addResponse(k, c.pc.point - A.x0,
-                    contactResponse(c.pc, par.dt, 1.0), zero);
+                    contactResponse(c.pc, par.dt, 1.0), c.u);
             }
         }
     }

@@ -97,6 +97,9 @@ public:
 
         //- Axis-wall distance (clamped at 0) [m]
         double d = 0.0;
+
+        //- Velocity of the wall there [m/s] (its triangle's)
+        Vector3 u = Vector3::Zero();
     };
 
 
@@ -141,6 +144,11 @@ public:
         std::vector<Contact>& out
     );
 
+    //- Wall velocity per triangle [m/s] (a moving wall: friction and the
+    //  implicit response are relative to it); empty or size nTriangles()
+    //  (std::invalid_argument otherwise); default: at rest
+    void setVelocities(const std::vector<Vector3>& u);
+
     //- Add the wall contact forces of all segments to loads (v, w as in
     //  addContactLoads; empty: at rest). Returns the number of contacts.
     int addLoads
@@ -183,6 +191,9 @@ private:
 
     std::vector<Vector3> points_;
     std::vector<Tri> tri_;
+
+    //- Velocity per triangle (empty: at rest)
+    std::vector<Vector3> velocity_;
 
     //- The two points of each edge
     std::vector<std::array<int, 2>> edgeVertex_;

@@ -66,6 +66,17 @@ protected:
     //  that does not track it leaves fN 0: no overlap check)
     mutable fiberCore::LargestContact largest_;
 
+    //- The pairs of the last addLoads inside the cut-off (indices into
+    //  its pair list; a law that does not list them leaves it empty)
+    mutable std::vector<int> activePairs_;
+
+    //- Reference fiber length [m] for the force scale (0: unknown, the
+    //  law falls back on the segment length)
+    scalar LRef_ = 0;
+
+    //- The dynamic viscosity the law was started with [Pa s]
+    scalar etaUsed_ = 0;
+
 
 public:
 
@@ -141,6 +152,30 @@ public:
         void setPlanar(const fiberCore::PlanarMode& planar)
         {
             par_.planar = planar;
+        }
+
+        //- The step the implicit response is built for [s]
+        void setStep(const scalar dt)
+        {
+            par_.dt = dt;
+        }
+
+        //- The reference fiber length [m] (before start)
+        void setFiberLength(const scalar L)
+        {
+            LRef_ = L;
+        }
+
+        //- The dynamic viscosity of the law's force scale [Pa s] (start)
+        scalar etaUsed() const
+        {
+            return etaUsed_;
+        }
+
+        //- The pairs inside the cut-off in the last addLoads
+        const std::vector<int>& activePairs() const
+        {
+            return activePairs_;
         }
 
         //- Add the contact loads of the listed pairs of segments (v, w:

@@ -21,6 +21,23 @@ namespace contactModels
 }
 
 
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::contactModels::excludedVolume::readTreatment(const dictionary& d)
+{
+    const word t = d.getOrDefault<word>("treatment", "implicit");
+    if (t != "implicit" && t != "explicit")
+    {
+        FatalIOErrorInFunction(d)
+            << "contact/excludedVolumeCoeffs/treatment " << t
+            << ": implicit (default; the contact stiffness does not limit"
+            << " the step) or explicit (the contact forces of the step's"
+            << " start; docs/core-contact.md)" << exit(FatalIOError);
+    }
+    return t == "implicit";
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::contactModels::excludedVolume::excludedVolume(const dictionary& dict, const scalar rho)
@@ -46,7 +63,8 @@ Foam::contactModels::excludedVolume::excludedVolume(const dictionary& dict, cons
     skin_(coeffs_.found("skin")
       ? coeffs_.getCheck<scalar>("skin", scalarMinMax(VSMALL, GREAT)) : -1),
     nExcluded_(coeffs_.found("nExcluded")
-      ? coeffs_.getCheck<label>("nExcluded", labelMinMax(1, 100)) : 0)
+      ? coeffs_.getCheck<label>("nExcluded", labelMinMax(1, 100)) : 0),
+    implicit_(readTreatment(coeffs_))
 {
 
     Info<< "    excludedVolume: ";
@@ -59,7 +77,8 @@ Foam::contactModels::excludedVolume::excludedVolume(const dictionary& dict, cons
         Info<< "viscosity of the flow, ";
     }
     Info<< "shearRateRef " << shearRateRef_ << " 1/s, Bev " << Bev_
-        << ", cutoff " << hCut_;
+        << ", cutoff " << hCut_ << ", treatment "
+        << (implicit_ ? "implicit" : "explicit");
     if (Aev_ > 0)
     {
         Info<< ", Aev " << Aev_ << " N";
@@ -81,10 +100,17 @@ void Foam::contactModels::excludedVolume::start
     (
         nu_ > 0 ? rho_*nu_ : etaRef, shearRateRef_, lRef
     );
+    // The force scale of the fiber length (docs/core-contact.md "Defaults")
+    par_.ev = fiberCore::ExcludedVolume::defaults
+    (
+        nu_ > 0 ? rho_*nu_ : etaRef, shearRateRef_, LRef_ > 0 ? LRef_ : lRef
+    );
     if (Aev_ > 0)
     {
         par_.ev.Aev = Aev_;
     }
+    par_.implicit = implicit_;
+    etaUsed_ = nu_ > 0 ? rho_*nu_ : etaRef;
     par_.ev.Bev = Bev_;
     par_.ev.hCut = hCut_;
     friction.start(shearRateRef_, lRef);
@@ -104,7 +130,7 @@ Foam::label Foam::contactModels::excludedVolume::addLoads
     largest_ = fiberCore::LargestContact();
     return fiberCore::addContactLoads
     (
-        segments, v, w, pairs, par_, loads, &largest_
+        segments, v, w, pairs, par_, loads, &largest_, &activePairs_
     );
 }
 

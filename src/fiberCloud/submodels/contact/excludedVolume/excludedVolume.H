@@ -36,6 +36,7 @@ Usage
             // nu           1e-3;   // default: the flow's viscosity
             shearRateRef    10;     // reference shear rate [1/s]
             // Aev  1e-9;  Bev 10;  cutoff 0.69;  skin 5e-6;  nExcluded 1;
+            // treatment implicit;  // or explicit (docs/core-contact.md)
         }
     }
     \endverbatim
@@ -44,7 +45,8 @@ Usage
         Property     | Description                           | Required | Default
         nu           | kinematic viscosity of the law [m^2/s] | no | the flow's
         shearRateRef | reference shear rate [1/s]            | yes |
-        Aev          | force scale [N]                       | no  | rho nu shearRateRef lRef^2
+        Aev          | force scale [N]                       | no  | eta shearRateRef L^2 (L: longest fiber at the first start)
+        treatment    | implicit or explicit                  | no  | implicit
         Bev          | steepness [-]                         | no  | 10
         cutoff       | cut-off gap ratio hc = (|G| - 2a)/a   | no  | ln(1e3)/Bev
         skin         | Verlet skin [m]; a few times the largest end displacement per step keeps rebuilds rare (count in the progress line) | no  | 0.5 a
@@ -89,6 +91,13 @@ class excludedVolume
     //- Skin [m] (-1: 0.5 a) and exclusion (0: automatic)
     const scalar skin_;
     const label nExcluded_;
+
+    //- Implicit (default) or explicit treatment
+    const bool implicit_;
+
+
+    //- The treatment keyword (FatalIOError for another word)
+    static bool readTreatment(const dictionary& d);
 
 
 public:

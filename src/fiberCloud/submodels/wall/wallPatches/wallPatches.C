@@ -10,6 +10,7 @@
 #include "wallPolyPatch.H"
 #include "wordRes.H"
 #include "Map.H"
+#include "volFields.H"
 
 #include <exception>
 
@@ -42,7 +43,8 @@ Foam::wallModels::wallPatches::wallPatches
             "the edge of the wall search grid's cells [m] (0: the longest"
             " segment plus twice the contact cut-off)"
         )
-    )
+    ),
+    mesh_(mesh)
 {
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
     const labelList ids(selectPatches(coeffs_, mesh));
@@ -80,6 +82,7 @@ Foam::wallModels::wallPatches::wallPatches
                 for (label k = 1; k + 1 < f.size(); ++k)
                 {
                     triangles_.push_back({id(f[0]), id(f[k + 1]), id(f[k])});
+                    triFace_.push_back({patchi, facei});
                 }
             }
             else
@@ -90,6 +93,7 @@ Foam::wallModels::wallPatches::wallPatches
                 forAll(f, k)
                 {
                     triangles_.push_back({ic, id(f.nextLabel(k)), id(f[k])});
+                    triFace_.push_back({patchi, facei});
                 }
             }
         }
@@ -148,7 +152,30 @@ Foam::label Foam::wallModels::wallPatches::contactLoads
             << " open), grid " << n[0] << " x " << n[1] << " x " << n[2]
             << " cells of " << h << " m" << endl;
     }
+    updateVelocities();
     return walls_->addLoads(segments, v, w, par, loads);
+}
+
+
+void Foam::wallModels::wallPatches::updateVelocities()
+{
+    // A moving wall (a Couette cell's): the patch values of the case's U,
+    // their part along the wall (fixedValue on a wall patch is the wall's
+    // velocity); no U registered (analytic flows): at rest
+    if (!mesh_.foundObject<volVectorField>("U"))
+    {
+        return;
+    }
+    const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
+    velocity_.resize(triFace_.size());
+    bool moving = false;
+    for (std::size_t t = 0; t < triFace_.size(); ++t)
+    {
+        const vector& u = U.boundaryField()[triFace_[t][0]][triFace_[t][1]];
+        velocity_[t] = fiberCore::Vector3(u.x(), u.y(), u.z());
+        moving = moving || mag(u) > 0;
+    }
+    walls_->setVelocities(moving ? velocity_ : std::vector<fiberCore::Vector3>());
 }
 
 

@@ -85,6 +85,19 @@ class wallPatches
     //- The triangulated walls and their grid, built at the first call
     std::unique_ptr<fiberCore::WallMesh> walls_;
 
+    //- The mesh (its U, where the case has one: the walls' velocity)
+    const polyMesh& mesh_;
+
+    //- Patch and patch face of each triangle
+    std::vector<std::array<label, 2>> triFace_;
+
+    //- Workspace: the velocity of each triangle
+    std::vector<fiberCore::Vector3> velocity_;
+
+    //- The walls' velocity from the case's U on the patches (none: at
+    //  rest)
+    void updateVelocities();
+
 
 public:
 

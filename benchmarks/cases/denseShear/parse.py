@@ -1,0 +1,90 @@
+#!/usr/bin/python3
+"""denseShear benchmark: one run's log to a JSON line (appended to
+results.jsonl next to the run), or --summary: the largest stable gdot dt of
+each treatment.
+    parse.py <run dir> <treatment> <gdot dt> <strain>
+    parse.py --summary <dir of the runs>"""
+import json
+import os
+import re
+import sys
+
+GDOT = 0.5
+
+
+def parseRun(d, treatment, gdt, strain):
+    log = open(os.path.join(d, "log.fiberFoam"), errors="replace").read()
+    rc = int(open(os.path.join(d, "rc")).read().strip() or 1)
+    # Per-step guard violations (the start-up check of the explicit rule is
+    # not one: the scan runs above it on purpose)
+    viol = [m for m in re.findall(r"Cloud \S+ \(\d+\): ([^\n]*)", log)
+            if "exceeds the explicit limit" not in m]
+    times = [float(t) for t in re.findall(r"^Time = ([-+0-9.eE]+)", log, re.M)]
+    execs = [float(t) for t in re.findall(r"ExecutionTime = ([-+0-9.eE]+) s", log)]
+    tEnd = strain / GDOT
+    reached = times[-1] if times else 0.0
+    wallPerStrain = None
+    if len(execs) >= 2 and len(times) >= 2:
+        n = min(len(execs), len(times))
+        wallPerStrain = (execs[n - 1] - execs[0]) / (GDOT * (times[n - 1] - times[0]))
+    prog = re.findall(r"contacts (\d+) \(segment pairs in the cut-off, (\d+) fiber pairs\)"
+                      r"(?: \(\+ (\d+) wall\))?.*?\(([-+0-9.eE]+) segment-steps/s\)", log)
+    rates = [float(p[3]) for p in prog if float(p[3]) > 0]
+    loads = re.findall(r"largest pair load so far ([-+0-9.eE]+) N \(([-+0-9.eE]+) Aev,"
+                       r" ([-+0-9.eE]+) eta shearRateRef L\^2\), overlap ([-+0-9.eE]+) m"
+                       r" \(([-+0-9.eE]+) a\), fibers (\d+) and (\d+)", log)
+    aev = re.search(r"contact Aev ([-+0-9.eE]+) N", log)
+    limits = re.search(r"explicit limits: bending (\S+ ?s?|none), contact (\S+ s|none)", log)
+    stable = (rc == 0 and not viol and reached >= tEnd * (1 - 1e-9))
+    res = {
+        "benchmark": f"denseShear/{treatment}/gdt{gdt}",
+        "treatment": treatment,
+        "gdot_dt": float(gdt),
+        "strain": strain,
+        "stable": stable,
+        "strain_reached": GDOT * reached,
+        "exit_code": rc,
+        "guard_violations": len(viol),
+        "first_violation": viol[0][:200] if viol else "",
+        "wall_s_per_unit_strain": wallPerStrain,
+        "segment_steps_per_s": sum(rates) / len(rates) if rates else None,
+        "segment_pairs_in_cutoff_last": int(prog[-1][0]) if prog else None,
+        "fiber_pairs_last": int(prog[-1][1]) if prog else None,
+        "wall_contacts_last": int(prog[-1][2]) if prog and prog[-1][2] else None,
+        "Aev_N": float(aev.group(1)) if aev else None,
+        "largest_pair_load_Aev": float(loads[-1][1]) if loads else None,
+        "largest_pair_load_eta_gdot_L2": float(loads[-1][2]) if loads else None,
+        "deepest_pair_overlap_a": float(loads[-1][4]) if loads else None,
+        "guard_limits": limits.group(0) if limits else "",
+    }
+    print(json.dumps(res))
+    with open(os.path.join(d, "..", "results.jsonl"), "a") as f:
+        f.write(json.dumps(res) + "\n")
+
+
+def summary(d):
+    rows = [json.loads(l) for l in open(os.path.join(d, "results.jsonl"))]
+    for t in ("explicit", "implicit"):
+        mine = sorted((r for r in rows if r["treatment"] == t), key=lambda r: r["gdot_dt"])
+        stable = [r for r in mine if r["stable"]]
+        unstable = [r for r in mine if not r["stable"]]
+        best = stable[-1] if stable else None
+        out = {
+            "benchmark": f"denseShear/{t}",
+            "stable_gdot_dt": best["gdot_dt"] if best else None,
+            "first_unstable_gdot_dt": unstable[0]["gdot_dt"] if unstable else None,
+            "wall_s_per_unit_strain": best["wall_s_per_unit_strain"] if best else None,
+            "segment_steps_per_s": best["segment_steps_per_s"] if best else None,
+            "largest_pair_load_Aev": best["largest_pair_load_Aev"] if best else None,
+            "largest_pair_load_eta_gdot_L2": best["largest_pair_load_eta_gdot_L2"] if best else None,
+            "deepest_pair_overlap_a": best["deepest_pair_overlap_a"] if best else None,
+            "unstable_by": unstable[0]["first_violation"] if unstable else "",
+        }
+        print(json.dumps(out))
+
+
+if __name__ == "__main__":
+    if sys.argv[1] == "--summary":
+        summary(sys.argv[2])
+    else:
+        parseRun(sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4]))

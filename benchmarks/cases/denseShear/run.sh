@@ -1,0 +1,58 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# fiberFoam dense-contact benchmark (issue 11, section 3): Folgar's shear
+# cell at 16 % (setup.py: 754 x 16 nylon segments, packing grow, x cyclic,
+# walls in y and z, beadChain, AB2, implicit bending, excludedVolume
+# defaults, coulomb mu 0.5), one core. For each contact treatment (explicit:
+# the forces of the step's start; implicit: docs/core-contact.md) a scan of
+# gdot dt, each run to strain FIBERFOAM_BENCH_STRAIN (default 1) from the
+# same seeded state. A run is stable if the guard saw no per-step violation
+# (velocity bound, centre jump, overlap bound: guard { stop false; } turns
+# them into warnings, counted here) and no solve failed. Prints a JSON line
+# per run (wall s per unit strain, segment-steps/s, overlap, contacts) and
+# one summary line per treatment: the largest stable gdot dt and its
+# wall_s_per_unit_strain.
+#   run.sh runDir [name filter regex]
+# Environment: FIBERFOAM_BENCH_STRAIN (1), FIBERFOAM_BENCH_EXPLICIT
+# ("5e-4 1e-3 2e-3"), FIBERFOAM_BENCH_IMPLICIT ("5e-3 1e-2 2e-2").
+#------------------------------------------------------------------------------
+here="$(cd "${0%/*}" && pwd)" || exit 1
+runDir="$1"
+filter="${2:-.}"
+echo "denseShear" | grep -Eq -- "$filter" || exit 0
+strain="${FIBERFOAM_BENCH_STRAIN:-1}"
+explicitScan="${FIBERFOAM_BENCH_EXPLICIT:-5e-4 1e-3 2e-3}"
+implicitScan="${FIBERFOAM_BENCH_IMPLICIT:-5e-3 1e-2 2e-2}"
+PYTHON=/usr/bin/python3
+lib="$here/../../../tests/cases/fiberCases"
+
+fail()
+{
+    echo "denseShear: $*" >&2
+    exit 1
+}
+
+rm -rf "$runDir"
+mkdir -p "$runDir" || exit 1
+cd "$runDir" || exit 1
+"$PYTHON" "$here/setup.py" seed seeded "$lib" || fail "setup.py seed"
+(cd seeded && blockMesh >log.blockMesh 2>&1) || fail "blockMesh (seeded/log.blockMesh)"
+(cd seeded && fiberSeed >log.fiberSeed 2>&1) || fail "fiberSeed (seeded/log.fiberSeed)"
+
+for treatment in explicit implicit
+do
+    scan="$explicitScan"
+    [ "$treatment" = implicit ] && scan="$implicitScan"
+    for gdt in $scan
+    do
+        dir="$treatment-$gdt"
+        cp -r seeded "$dir" || exit 1
+        "$PYTHON" "$here/setup.py" run "$dir" "$treatment" "$gdt" "$strain" \
+            || fail "setup.py run $dir"
+        (cd "$dir" && fiberFoam >log.fiberFoam 2>&1)
+        echo "$?" >"$dir/rc"
+        "$PYTHON" "$here/parse.py" "$dir" "$treatment" "$gdt" "$strain" \
+            || fail "parse.py $dir"
+    done
+done
+"$PYTHON" "$here/parse.py" --summary . || fail "parse.py --summary"
