@@ -17,25 +17,31 @@ def parseRun(d, treatment, gdt, strain):
     rc = int(open(os.path.join(d, "rc")).read().strip() or 1)
     # Per-step guard violations (the start-up check of the explicit rule is
     # not one: the scan runs above it on purpose)
-    viol = [m for m in re.findall(r"Cloud \S+ \(\d+\): ([^\n]*)", log)
-            if "exceeds the explicit limit" not in m]
-    times = [float(t) for t in re.findall(r"^Time = ([-+0-9.eE]+)", log, re.M)]
-    execs = [float(t) for t in re.findall(r"ExecutionTime = ([-+0-9.eE]+) s", log)]
+    viol = [m for m in re.finditer(r"Cloud \S+ \(\d+\): ([^\n]*)", log)
+            if "exceeds the explicit limit" not in m.group(1)]
+    # What the run measured before its first violation (after it: garbage)
+    before = log[:viol[0].start()] if viol else log
+    tViol = re.findall(r": time ([-+0-9.eE]+)[,:]", before)
+    viol = [m.group(1) for m in viol]
+    times = [float(t) for t in re.findall(r": time ([-+0-9.eE]+), fibers", log)]
+    walls = [float(t) for t in re.findall(r"wall time per step ([-+0-9.eE]+) s", log)]
+    cpu = re.findall(r"ExecutionTime = ([-+0-9.eE]+) s  ClockTime = ([-+0-9.eE]+) s", log)
     tEnd = strain / GDOT
     reached = times[-1] if times else 0.0
-    wallPerStrain = None
-    if len(execs) >= 2 and len(times) >= 2:
-        n = min(len(execs), len(times))
-        wallPerStrain = (execs[n - 1] - execs[0]) / (GDOT * (times[n - 1] - times[0]))
+    # One core: the run's CPU seconds (ExecutionTime, start-up included)
+    # per unit strain; the machine is shared, so the clock per step (from
+    # the progress lines) is given too
+    cpuPerStrain = float(cpu[-1][0]) / (GDOT * reached) if cpu and reached > 0 else None
+    clockPerStrain = (sum(walls) / len(walls)) / float(gdt) if walls else None
     prog = re.findall(r"contacts (\d+) \(segment pairs in the cut-off, (\d+) fiber pairs\)"
                       r"(?: \(\+ (\d+) wall\))?.*?\(([-+0-9.eE]+) segment-steps/s\)", log)
     rates = [float(p[3]) for p in prog if float(p[3]) > 0]
     loads = re.findall(r"largest pair load so far ([-+0-9.eE]+) N \(([-+0-9.eE]+) Aev,"
                        r" ([-+0-9.eE]+) eta shearRateRef L\^2\), overlap ([-+0-9.eE]+) m"
-                       r" \(([-+0-9.eE]+) a\), fibers (\d+) and (\d+)", log)
+                       r" \(([-+0-9.eE]+) a\), fibers (\d+) and (\d+)", before)
     aev = re.search(r"contact Aev ([-+0-9.eE]+) N", log)
     limits = re.search(r"explicit limits: bending (\S+ ?s?|none), contact (\S+ s|none)", log)
-    stable = (rc == 0 and not viol and reached >= tEnd * (1 - 1e-9))
+    stable = (rc == 0 and not viol and reached >= tEnd * (1 - 1e-6))
     res = {
         "benchmark": f"denseShear/{treatment}/gdt{gdt}",
         "treatment": treatment,
@@ -46,7 +52,9 @@ def parseRun(d, treatment, gdt, strain):
         "exit_code": rc,
         "guard_violations": len(viol),
         "first_violation": viol[0][:200] if viol else "",
-        "wall_s_per_unit_strain": wallPerStrain,
+        "strain_at_first_violation": GDOT * float(tViol[-1]) if viol and tViol else None,
+        "wall_s_per_unit_strain": cpuPerStrain,
+        "clock_s_per_unit_strain": clockPerStrain,
         "segment_steps_per_s": sum(rates) / len(rates) if rates else None,
         "segment_pairs_in_cutoff_last": int(prog[-1][0]) if prog else None,
         "fiber_pairs_last": int(prog[-1][1]) if prog else None,
@@ -74,6 +82,7 @@ def summary(d):
             "stable_gdot_dt": best["gdot_dt"] if best else None,
             "first_unstable_gdot_dt": unstable[0]["gdot_dt"] if unstable else None,
             "wall_s_per_unit_strain": best["wall_s_per_unit_strain"] if best else None,
+            "clock_s_per_unit_strain": best["clock_s_per_unit_strain"] if best else None,
             "segment_steps_per_s": best["segment_steps_per_s"] if best else None,
             "largest_pair_load_Aev": best["largest_pair_load_Aev"] if best else None,
             "largest_pair_load_eta_gdot_L2": best["largest_pair_load_eta_gdot_L2"] if best else None,

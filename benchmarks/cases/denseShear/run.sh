@@ -14,15 +14,16 @@
 # wall_s_per_unit_strain.
 #   run.sh runDir [name filter regex]
 # Environment: FIBERFOAM_BENCH_STRAIN (1), FIBERFOAM_BENCH_EXPLICIT
-# ("5e-4 1e-3 2e-3"), FIBERFOAM_BENCH_IMPLICIT ("5e-3 1e-2 2e-2").
+# ("2.5e-4 5e-4 1e-3"), FIBERFOAM_BENCH_IMPLICIT ("5e-3 1e-2 2e-2 4e-2").
+# A run is stopped at its first per-step guard violation.
 #------------------------------------------------------------------------------
 here="$(cd "${0%/*}" && pwd)" || exit 1
 runDir="$1"
 filter="${2:-.}"
 echo "denseShear" | grep -Eq -- "$filter" || exit 0
 strain="${FIBERFOAM_BENCH_STRAIN:-1}"
-explicitScan="${FIBERFOAM_BENCH_EXPLICIT:-5e-4 1e-3 2e-3}"
-implicitScan="${FIBERFOAM_BENCH_IMPLICIT:-5e-3 1e-2 2e-2}"
+explicitScan="${FIBERFOAM_BENCH_EXPLICIT:-2.5e-4 5e-4 1e-3}"
+implicitScan="${FIBERFOAM_BENCH_IMPLICIT:-5e-3 1e-2 2e-2 4e-2}"
 PYTHON=/usr/bin/python3
 lib="$here/../../../tests/cases/fiberCases"
 
@@ -49,8 +50,25 @@ do
         cp -r seeded "$dir" || exit 1
         "$PYTHON" "$here/setup.py" run "$dir" "$treatment" "$gdt" "$strain" \
             || fail "setup.py run $dir"
-        (cd "$dir" && fiberFoam >log.fiberFoam 2>&1)
-        echo "$?" >"$dir/rc"
+        # A run that became unstable crawls on through garbage at a tenth of
+        # the rate: stop it at the first per-step guard violation
+        (
+            cd "$dir" || exit 1
+            fiberFoam >log.fiberFoam 2>&1 &
+            pid=$!
+            while kill -0 "$pid" 2>/dev/null
+            do
+                if grep "Cloud [^ ]* ([0-9]*): " log.fiberFoam \
+                    | grep -qv "exceeds the explicit limit"
+                then
+                    kill "$pid"
+                    echo "stopped at the first per-step guard violation" >>log.fiberFoam
+                fi
+                sleep 2
+            done
+            wait "$pid"
+            echo "$?" >rc
+        )
         "$PYTHON" "$here/parse.py" "$dir" "$treatment" "$gdt" "$strain" \
             || fail "parse.py $dir"
     done

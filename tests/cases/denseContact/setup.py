@@ -4,8 +4,8 @@
             16 segments, E 2 GPa), random 3-D, 16 % by volume (packing grow),
             box 9.9 x 6.8 x 6.8 mm;
   planar35: 120 SMC-like bundles (d 0.5 mm, L 12.5 mm, 8 segments, E 11.7 MPa),
-            random in the x-y plane, 35 % by volume (packing lattice) in a
-            gap of 4 bundle diameters.
+            aligned with x (the flow) on fiberSeed's lattice, 35 % by
+            volume, in a gap of 8 bundle diameters.
 Both: x cyclic, walls in y and z (wallPlanes), simple shear 0.5 1/s,
 eta 12.2 Pa s, beadChain, AB2, implicit bending, excludedVolume defaults
 (treatment implicit), coulomb mu 0.5, gdot dt = 0.01 (the issue's target),
@@ -28,12 +28,16 @@ if mode == "random16":
         "growCoeffs { maxSweeps 40000; logEvery 1000; startScale 0.6; maxGrowth 0.005; }\n"
 else:
     L, D, NSEG, E, PHI, N = 12.5e-3, 0.5e-3, 8, 11.7e6, 0.35, 120
-    lz = 4 * D
+    lz = 8 * D
     v = N * math.pi * (D / 2) ** 2 * L / PHI
     lx = ly = math.sqrt(v / lz)
     lx = max(lx, 2.6 * L)
     ly = v / (lx * lz)
-    orient = "orientation { type randomPlanar; normal (0 0 1); }\npacking lattice;\n"
+    # Aligned with the flow on a lattice (a random planar state at 35 %
+    # jams in fiberSeed's packing: at 7 % random, 33 % within +-15 degrees,
+    # 45 % of 46 within +-6 degrees; it needs the pre-compression of the
+    # SMC tutorial)
+    orient = "orientation { type aligned; direction (1 0 0); }\npacking lattice;\n"
 
 cloud = (f"material {{ rho 1000; E {E!r}; sigmaU 1e12; }}\n"
          "hydrodynamics { model beadChain; }\n"
@@ -52,7 +56,7 @@ makeCase(case, (0, -ly / 2, -lz / 2), (lx, ly / 2, lz / 2),
          {"left": ("cyclic; neighbourPatch right", ["xmin"]),
           "right": ("cyclic; neighbourPatch left", ["xmax"]),
           "walls": ("wall", ["ymin", "ymax", "zmin", "zmax"])},
-         [], D, cloud, endTime=2.0 / GDOT, deltaT=dt, writeInterval=50,
+         [], D, cloud, endTime=2.0 / GDOT, deltaT=dt, writeInterval=10,
          logInterval=20)
 m = 1.05 * D / 2
 write(f"{case}/system/fiberSeedDict", "system", "fiberSeedDict", f"""
