@@ -87,7 +87,10 @@ while len(fibers) < 30:
 contact = "excludedVolume nu 1; shearRateRef 1;"
 if crossing:
     fibers += crossed
-    contact += " Bev 2;"
+    # Aev = eta gdot l^2 (l = L/4) as before the default took the fiber
+    # length: the full-overlap push 55 Aev = 3.4 eta gdot L^2 stays within
+    # the guard's load bound 10 (3 pi/2) eta gdot L^2
+    contact += " Bev 2; Aev 0.0025;"
 if tilted:
     # Out of the plane by p_z = +-0.06 (hinges 0.3 a apart in z), the
     # centres in the mid-plane
