@@ -92,8 +92,30 @@ def summary(d):
         print(json.dumps(out))
 
 
+def scaling(d):
+    log = open(os.path.join(d, "log.fiberFoam"), errors="replace").read()
+    seg = re.findall(r"segments (\d+), contacts (\d+) \(segment pairs in the cut-off,"
+                     r" (\d+) fiber pairs\).*?wall time per step ([-+0-9.eE]+) s", log)
+    walls = sorted(float(s[3]) for s in seg[1:])
+    cpu = re.findall(r"ExecutionTime = ([-+0-9.eE]+) s", log)
+    n = int(seg[-1][0])
+    med = walls[len(walls) // 2] if walls else None
+    print(json.dumps({
+        "benchmark": f"denseShear/costPerSegmentStep/{n}",
+        "segments": n,
+        "segment_pairs_in_cutoff": int(seg[-1][1]),
+        "fiber_pairs": int(seg[-1][2]),
+        "clock_s_per_step_median": med,
+        "ns_per_segment_step": 1e9 * med / n if med else None,
+        "cpu_s_run": float(cpu[-1]) if cpu else None,
+        "steps": len(seg),
+    }))
+
+
 if __name__ == "__main__":
-    if sys.argv[1] == "--summary":
+    if sys.argv[1] == "--scaling":
+        scaling(sys.argv[2])
+    elif sys.argv[1] == "--summary":
         summary(sys.argv[2])
     else:
         parseRun(sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4]))

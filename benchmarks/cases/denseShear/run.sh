@@ -16,6 +16,8 @@
 # Environment: FIBERFOAM_BENCH_STRAIN (1), FIBERFOAM_BENCH_EXPLICIT
 # ("2.5e-4 5e-4 1e-3"), FIBERFOAM_BENCH_IMPLICIT ("5e-3 1e-2 2e-2 4e-2").
 # A run is stopped at its first per-step guard violation.
+# FIBERFOAM_BENCH_SCALING ("754 7540"): fiber counts of the cost-per-segment-
+# step runs (x 16 segments; 62500 gives 1e6 segments, about 10 min more).
 #------------------------------------------------------------------------------
 here="$(cd "${0%/*}" && pwd)" || exit 1
 runDir="$1"
@@ -24,6 +26,7 @@ echo "denseShear" | grep -Eq -- "$filter" || exit 0
 strain="${FIBERFOAM_BENCH_STRAIN:-1}"
 explicitScan="${FIBERFOAM_BENCH_EXPLICIT:-2.5e-4 5e-4 1e-3}"
 implicitScan="${FIBERFOAM_BENCH_IMPLICIT:-5e-3 1e-2 2e-2 4e-2}"
+scaling="${FIBERFOAM_BENCH_SCALING:-754 7540}"
 PYTHON=/usr/bin/python3
 lib="$here/../../../tests/cases/fiberCases"
 
@@ -74,3 +77,17 @@ do
     done
 done
 "$PYTHON" "$here/parse.py" --summary . || fail "parse.py --summary"
+
+# Cost per segment-step with contacts (implicit, gdot dt 0.01, 16 %) for
+# larger cells of the same fibers: 10 steps, the median clock per step of
+# the progress lines after the first (neighbour-list build) step
+for n in $scaling
+do
+    dir="scaling-$n"
+    "$PYTHON" "$here/setup.py" seed "$dir" "$lib" "$n" || fail "setup.py seed $n"
+    (cd "$dir" && blockMesh >log.blockMesh 2>&1) || fail "blockMesh ($dir)"
+    (cd "$dir" && fiberSeed >log.fiberSeed 2>&1) || fail "fiberSeed ($dir/log.fiberSeed)"
+    "$PYTHON" "$here/setup.py" run "$dir" implicit 1e-2 0.1 || fail "setup.py run $dir"
+    (cd "$dir" && fiberFoam >log.fiberFoam 2>&1) || fail "fiberFoam ($dir/log.fiberFoam)"
+    "$PYTHON" "$here/parse.py" --scaling "$dir" || fail "parse.py --scaling $dir"
+done

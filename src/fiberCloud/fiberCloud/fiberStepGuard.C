@@ -52,6 +52,7 @@ Foam::fiberStepGuard::fiberStepGuard
     overlapBound_(0),
     dtBending_(GREAT),
     dtContact_(GREAT),
+    dtDense_(GREAT),
     hingeRate_(0),
     hingeLength_(0),
     implicitBending_(false),
@@ -184,15 +185,21 @@ void Foam::fiberStepGuard::contactLimit
         Lmax = max(Lmax, scalar(all.contourLength(f)));
     }
     const scalar Bev = contact.parameters().ev.Bev;
-    dtContact_ =
-        radius*3*lMax*aMax/(4*Bev*sqr(Lmax)*contact.shearRateRef());
+    // A stop beyond the isolated contact's limit (a pair pressed by one
+    // segment's drag: shearRateRef l dt < r a/Bev, the rule before issue
+    // 11), which no explicit contact survives; a warning beyond the dense
+    // rule, which is 3-5x conservative at 16 % and more in dilute clouds
+    dtContact_ = radius*aMax/(Bev*lMax*contact.shearRateRef());
+    dtDense_ = radius*3*lMax*aMax/(4*Bev*sqr(Lmax)*contact.shearRateRef());
     contactWhy_ = "explicit contact stiffness: shearRateRef "
       + Foam::name(contact.shearRateRef()) + " 1/s, Bev "
       + Foam::name(Bev) + ", largest segment " + Foam::name(lMax)
       + " m, longest fiber " + Foam::name(Lmax) + " m, radius "
-      + Foam::name(aMax) + " m (shearRateRef dt < "
-      + Foam::name(radius) + " 3 l a/(4 Bev L^2); treatment implicit"
-      + " lifts it)";
+      + Foam::name(aMax) + " m (isolated contact: shearRateRef l dt < "
+      + Foam::name(radius) + " a/Bev; dense rule shearRateRef dt < "
+      + Foam::name(radius) + " 3 l a/(4 Bev L^2) = "
+      + Foam::name(dtDense_*contact.shearRateRef()) + "; contact/"
+      + "excludedVolumeCoeffs/treatment implicit lifts both)";
 }
 
 
@@ -434,6 +441,16 @@ void Foam::fiberStepGuard::checkTimeStep(const scalar dt)
         return;
     }
     dtChecked_ = dt;
+    if (dt > dtDense_ && dt <= dtContact_)
+    {
+        WarningInFunction
+            << "Cloud " << cloudName_ << ": deltaT " << dt << " s exceeds the"
+            << " dense-suspension contact rule " << dtDense_ << " s ("
+            << contactWhy_.c_str() << "): stable only while the pair loads"
+            << " stay below 2 pi eta gdot L^2 / (dt/rule); dense clouds (10 %"
+            << " and more) need deltaT <= " << dtDense_ << " s or the implicit"
+            << " treatment" << endl;
+    }
     for (const auto& lim :
         {
             std::make_pair(dtBending_, &bendingWhy_),

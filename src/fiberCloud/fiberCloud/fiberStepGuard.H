@@ -18,9 +18,10 @@ Description
         Lambda_max the fastest bending decay rate of the discrete chain
         (fiberCore::bendingMaxRate) for each fiber's N, shortest segment,
         d, E and the smallest eta sampled on it;
-      - explicit contact stiffness (the documented rule of
-        docs/core-contact.md, contact treatment explicit only):
-        shearRateRef dt < r 3 l_max a/(4 B_ev L_max^2);
+      - explicit contact stiffness (docs/core-contact.md section 9,
+        contact treatment explicit only): a stop beyond the isolated
+        contact's shearRateRef l_max dt < r a/B_ev, a warning beyond the
+        dense-suspension rule shearRateRef dt < r 3 l_max a/(4 B_ev L_max^2);
       - contact displacement per step (docs/model.md "Displacement per
         step"): (gdot L_max/sqrt(3)) dt < h_c a + delta_b, gdot the larger
         of the sampled shear rate and shearRateRef, delta_b the overlap
@@ -126,6 +127,9 @@ class fiberStepGuard
         //- The explicit limits [s] (GREAT: none) and what set them
         scalar dtBending_;
         scalar dtContact_;
+
+        //- The dense-suspension contact rule (a warning only)
+        scalar dtDense_;
         string bendingWhy_;
         string contactWhy_;
 

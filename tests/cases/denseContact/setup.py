@@ -46,7 +46,7 @@ cloud = (f"material {{ rho 1000; E {E!r}; sigmaU 1e12; }}\n"
          "integrator { model adamsBashforth2; }\n"
          "bending { model linearHinge; linearHingeCoeffs { implicit true; } }\n"
          f"contact {{ model excludedVolume; excludedVolumeCoeffs {{"
-         f" shearRateRef {GDOT!r}; }} }}\n"
+         f" shearRateRef {GDOT!r}; treatment implicit; }} }}\n"
          "friction { model coulomb; coulombCoeffs { mu 0.5; } }\n"
          "wall { model wallPlanes; }\n"
          "breakage { model none; }\n")

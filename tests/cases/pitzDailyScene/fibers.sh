@@ -54,7 +54,10 @@ bending { model linearHinge; linearHingeCoeffs { implicit true; } }
 contact
 {
     model excludedVolume;
-    excludedVolumeCoeffs { shearRateRef 1000; }    // eta: the flow's
+    // eta: the flow's; Aev: eta gdot l^2 of the longest segment (1 mm, eta
+    // 0.908 Pa s), the scale this scene's bounds were set with (the
+    // default is now eta gdot L^2, docs/core-contact.md)
+    excludedVolumeCoeffs { shearRateRef 1000; Aev 9.07e-4; }
 }
 friction { model coulomb; coulombCoeffs { mu 0.3; } }
 wall { model wallPatches; }

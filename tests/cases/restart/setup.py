@@ -22,7 +22,10 @@ fibers = [straight((-0.9, 0.08, 0.0), (1, 0.15, 0.02), 2.0, 4),
 cloud = cloudDict("flow simpleShear; shearRate 1; nu 1;",
                   material="rho 1; E 2e4; sigmaU 40;",
                   bending="linearHinge implicit false;",
-                  contact="excludedVolume nu 1; shearRateRef 1;",
+                  # (Aev: eta gdot l^2 of the 0.5 m segments, the scale this
+                  # case's breakages were set up with; the default is now
+                  # eta gdot L^2, docs/core-contact.md)
+                  contact="excludedVolume nu 1; shearRateRef 1; Aev 0.25;",
                   friction="coulomb mu 0.3;",
                   wall="wallPlanes",
                   breakage="criticalAngle breakagePeriod 3;")

@@ -25,14 +25,15 @@ namespace contactModels
 
 bool Foam::contactModels::excludedVolume::readTreatment(const dictionary& d)
 {
-    const word t = d.getOrDefault<word>("treatment", "implicit");
+    const word t = d.getOrDefault<word>("treatment", "explicit");
     if (t != "implicit" && t != "explicit")
     {
         FatalIOErrorInFunction(d)
             << "contact/excludedVolumeCoeffs/treatment " << t
-            << ": implicit (default; the contact stiffness does not limit"
-            << " the step) or explicit (the contact forces of the step's"
-            << " start; docs/core-contact.md)" << exit(FatalIOError);
+            << ": explicit (default: the contact forces of the step's"
+            << " start) or implicit (the contact stiffness does not limit"
+            << " the step; docs/core-contact.md section 9)"
+            << exit(FatalIOError);
     }
     return t == "implicit";
 }

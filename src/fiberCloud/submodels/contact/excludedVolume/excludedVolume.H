@@ -36,7 +36,7 @@ Usage
             // nu           1e-3;   // default: the flow's viscosity
             shearRateRef    10;     // reference shear rate [1/s]
             // Aev  1e-9;  Bev 10;  cutoff 0.69;  skin 5e-6;  nExcluded 1;
-            // treatment implicit;  // or explicit (docs/core-contact.md)
+            // treatment implicit;  // default explicit (docs/core-contact.md)
         }
     }
     \endverbatim
@@ -46,7 +46,7 @@ Usage
         nu           | kinematic viscosity of the law [m^2/s] | no | the flow's
         shearRateRef | reference shear rate [1/s]            | yes |
         Aev          | force scale [N]                       | no  | eta shearRateRef L^2 (L: longest fiber at the first start)
-        treatment    | implicit or explicit                  | no  | implicit
+        treatment    | explicit or implicit (docs/core-contact.md section 9) | no  | explicit
         Bev          | steepness [-]                         | no  | 10
         cutoff       | cut-off gap ratio hc = (|G| - 2a)/a   | no  | ln(1e3)/Bev
         skin         | Verlet skin [m]; a few times the largest end displacement per step keeps rebuilds rare (count in the progress line) | no  | 0.5 a
@@ -92,7 +92,7 @@ class excludedVolume
     const scalar skin_;
     const label nExcluded_;
 
-    //- Implicit (default) or explicit treatment
+    //- Implicit or explicit (default) treatment
     const bool implicit_;
 
 
