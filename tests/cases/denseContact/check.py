@@ -9,8 +9,8 @@ and in the log no per-step guard violation.
 
 The bound delta_b: the overlap of the force law at the guard's load bound
 F_b = 10 (3 pi/2) eta gdot L^2 (docs/core-contact.md section 9; the largest
-pair load measured at 16 % in the benchmark is 1.2-5.5 eta gdot L^2, a tenth
-of F_b): delta_b = (a/Bev) ln(F_b/Aev + exp(-Bev hc)) with the default
+pair load measured at 16 % in the benchmark is 11.6 eta gdot L^2 at
+gdot dt = 0.01 and 14 at 0.02, a third of F_b): delta_b = (a/Bev) ln(F_b/Aev + exp(-Bev hc)) with the default
 Aev = eta gdot L^2, i.e. 0.1 a ln(47.1) = 0.385 a. The implicit step may
 overshoot the steady overlap during the approach by one step's closing at
 the law's slope; the bound holds that too (it is what is tested).

@@ -8,8 +8,8 @@
             volume, in a gap of 8 bundle diameters.
 Both: x cyclic, walls in y and z (wallPlanes), simple shear 0.5 1/s,
 eta 12.2 Pa s, beadChain, AB2, implicit bending, excludedVolume defaults
-(treatment implicit), coulomb mu 0.5, gdot dt = 0.01 (the issue's target),
-to strain 2.
+with treatment implicit, coulomb mu 0.5, gdot dt = 0.01 (the issue's
+target), to strain 2.
     setup.py <case> <fiberCases dir> <random16|planar35>"""
 import math
 import sys
