@@ -32,7 +32,8 @@ if which == "step":
               straight((-1.3, 0.2, -0.1), (0.8, 0.1, 0.3), 0.9, 3)]
     cloud = cloudDict("flow uniform; U (0.2 -0.15 0); nu 1;",
                       material="rho 1; E 1e6; sigmaU 1e9;",
-                      contact="excludedVolume nu 1; shearRateRef 1;",
+                      # (Aev eta gdot l^2, l = 0.3 m: the scale the case was set up with)
+                      contact="excludedVolume nu 1; shearRateRef 1; Aev 0.09;",
                       wall="wallPatches")
     # Found by the stability guard (fiberStepGuard): fiber 2, pressed into
     # the corner of the curved floor and the wall z = -0.4, reaches |v - u|
@@ -78,7 +79,8 @@ else:
               straight((0.2, -0.35, 0.1), (np.cos(t), np.sin(t), 0), 1.5, 3)]
     cloud = cloudDict("flow uniform; U (0.08 -0.1 0); nu 1;",
                       material="rho 1; E 1e6; sigmaU 1e9;",
-                      contact="excludedVolume nu 1; shearRateRef 1;",
+                      # (Aev eta gdot l^2, l = 0.5 m: the scale the case was set up with)
+                      contact="excludedVolume nu 1; shearRateRef 1; Aev 0.25;",
                       friction="coulomb mu 0.3;",
                       wall=model)
     makeCase(case, (-2, -0.5, -0.5), (2, 0.5, 0.5), (8, 4, 4),
