@@ -7,11 +7,20 @@
 #include "fiberCloud.H"
 #include "coreVectors.H"
 #include "fiberChainOrder.H"
+#include "cyclicPolyPatch.H"
 #include <algorithm>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::fiberChainMap::fiberChainMap(const fvMesh& mesh)
+namespace
+{
+    //- Walk steps before the findCell fallback (a segment centre moves a
+    //  fraction of a cell per step)
+    const Foam::label maxWalk = 64;
+}
+
+
+Foam::fiberChainMap::fiberChainMap(const fvMesh& mesh, const bool persistent)
 :
     mesh_(mesh),
     shifts_(periodicTransforms(mesh)),
@@ -20,13 +29,27 @@ Foam::fiberChainMap::fiberChainMap(const fvMesh& mesh)
     planar_(planarMode(mesh)),
     nProjected_(0),
     nProjectedLogged_(0),
-    maxOutOfPlane_(0)
+    maxOutOfPlane_(0),
+    // A 2-D mesh keeps the particles' out-of-plane coordinate: the
+    // particle path every step
+    persistent_(persistent && cmptMin(mesh.solutionD()) > 0),
+    fullGather_(true),
+    moveAll_(false),
+    nWalks_(0),
+    nFallbacks_(0),
+    nParticleSteps_(0),
+    nSyncs_(0)
 {
     // Until the cloud sets them: every patch of type "patch"
     forAll(mesh.boundaryMesh(), patchi)
     {
         isOutlet_[patchi] =
             mesh.boundaryMesh()[patchi].type() == polyPatch::typeName;
+    }
+    if (persistent_)
+    {
+        makePlanes();
+        bounds_ = boundBox(mesh.points(), false);
     }
 }
 
@@ -277,9 +300,22 @@ void Foam::fiberChainMap::writeSegment(const int f, const int i, const int k)
 
 void Foam::fiberChainMap::leaveThroughBoundary(fiberSegment& s, const point& c)
 {
-    // Through a cyclic pair (shift it back in) or out of the domain
+    // Through a cyclic pair (shift it back in) or out of the domain; the
+    // walks start at the particle's cell and, through a cyclic face, at
+    // the cell across it
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    label across = -1;
+    if (persistent_ && s.face() >= mesh_.nInternalFaces())
+    {
+        const polyPatch& pp = pbm[pbm.whichPatch(s.face())];
+        if (isA<cyclicPolyPatch>(pp))
+        {
+            const cyclicPolyPatch& cpp = refCast<const cyclicPolyPatch>(pp);
+            across = cpp.neighbPatch().faceCells()[s.face() - pp.start()];
+        }
+    }
     point target = c;
-    label celli = mesh_.findCell(c);
+    label celli = locate(c, s.cell());
     label used = -1;
     forAll(shifts_, j)
     {
@@ -288,7 +324,7 @@ void Foam::fiberChainMap::leaveThroughBoundary(fiberSegment& s, const point& c)
             break;
         }
         target = shifts_[j].map(c);
-        celli = mesh_.findCell(target);
+        celli = locate(target, across);
         used = j;
     }
     if (celli >= 0)
@@ -311,7 +347,6 @@ void Foam::fiberChainMap::leaveThroughBoundary(fiberSegment& s, const point& c)
     // (outletPatches) the fiber leaves once all its segments are out;
     // beyond any other boundary (a wall the contact did not hold, an
     // inlet) it is kept
-    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
     const label patchi = pbm.whichPatch(s.face());
     const bool outlet = patchi >= 0 && isOutlet_[patchi];
     s.status() =
@@ -358,6 +393,195 @@ Foam::fiberSegment& Foam::fiberChainMap::moveSegment
         leaveThroughBoundary(s, c);
     }
     return s;
+}
+
+
+void Foam::fiberChainMap::makePlanes()
+{
+    // One contiguous record per cell face: a walk step reads one or two
+    // cache lines instead of the mesh's face lists
+    const cellList& cells = mesh_.cells();
+    const labelUList& own = mesh_.faceOwner();
+    const labelUList& nei = mesh_.faceNeighbour();
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+    planeStart_.resize(cells.size() + 1);
+    planes_.clear();
+    forAll(cells, celli)
+    {
+        planeStart_[celli] = label(planes_.size());
+        for (const label facei : cells[celli])
+        {
+            const bool owner = own[facei] == celli;
+            const vector n =
+                (owner ? 1 : -1)*Sf[facei]/(mag(Sf[facei]) + VSMALL);
+            const label next = facei < mesh_.nInternalFaces()
+                ? (owner ? nei[facei] : own[facei]) : -1;
+            planes_.push_back({n, n & Cf[facei], next});
+        }
+    }
+    planeStart_[cells.size()] = label(planes_.size());
+}
+
+
+Foam::label Foam::fiberChainMap::walk(label celli, const point& c) const
+{
+    // Through the face whose plane c lies farthest beyond, until c is
+    // behind every face plane of the cell (a convex cell holds it)
+    for (label it = 0; it < maxWalk; ++it)
+    {
+        const facePlane* out = nullptr;
+        scalar beyond = 0;
+        const facePlane* e = planes_.data() + planeStart_[celli + 1];
+        const facePlane* q = planes_.data() + planeStart_[celli];
+        for (; q < e; ++q)
+        {
+            const scalar dOut = (q->n & c) - q->d;
+            if (dOut > beyond)
+            {
+                beyond = dOut;
+                out = q;
+            }
+        }
+        if (!out)
+        {
+            return celli;
+        }
+        if (out->next < 0)
+        {
+            return -1;
+        }
+        celli = out->next;
+    }
+    return -2;
+}
+
+
+Foam::label Foam::fiberChainMap::locate
+(
+    const point& p,
+    const label hint
+) const
+{
+    if (persistent_ && !bounds_.contains(p))
+    {
+        // (the octree would search its nearest leaf for it)
+        return -1;
+    }
+    if (persistent_ && hint >= 0)
+    {
+        // A walk that ends in a cell has found p inside the mesh; one that
+        // leaves it may have crossed a concave part: the octree decides
+        const label celli = walk(hint, p);
+        if (celli >= 0)
+        {
+            return celli;
+        }
+    }
+    return mesh_.findCell(p);
+}
+
+
+bool Foam::fiberChainMap::walkFiber(const int f)
+{
+    const int k0 = fibers_.segBegin(f);
+    const int h0 = fibers_.hingeBegin(f);
+    const int N = fibers_.nSegments(f);
+    if (live_[f])
+    {
+        // Its particles are current: a parked one keeps the particle path
+        for (label i = 0; i < N; ++i)
+        {
+            if (segs_[k0 + i]->status() >= fiberCloud::statusOutlet)
+            {
+                return false;
+            }
+        }
+    }
+    newCells_.resize(N);
+    for (label i = 0; i < N; ++i)
+    {
+        const int k = k0 + i;
+        const point c
+        (
+            toFoam(fibers_.x[h0 + i]) + 0.5*fibers_.l[k]*toFoam(fibers_.p[k])
+        );
+        ++nWalks_;
+        label celli = walk(cell_[k], c);
+        if (celli == -2)
+        {
+            // A warped or concave cell: the octree
+            ++nFallbacks_;
+            celli = mesh_.findCell(c);
+        }
+        if (celli < 0)
+        {
+            return false;
+        }
+        newCells_[i] = celli;
+    }
+    for (label i = 0; i < N; ++i)
+    {
+        cell_[k0 + i] = newCells_[i];
+    }
+    live_[f] = 0;
+    return true;
+}
+
+
+bool Foam::fiberChainMap::moveFiber
+(
+    const Vector<label>& D,
+    const int f,
+    bool& anyParked
+)
+{
+    const int k0 = fibers_.segBegin(f);
+    const int h0 = fibers_.hingeBegin(f);
+    const int N = fibers_.nSegments(f);
+    bool allOut = true;
+    anyParked = false;
+    for (label i = 0; i < N; ++i)
+    {
+        const int k = k0 + i;
+        const fiberSegment& s = moveSegment(D, f, i, k, h0 + i);
+        allOut = allOut && s.status() == fiberCloud::statusOutlet;
+        anyParked = anyParked || s.status() == fiberCloud::statusBeyondWall;
+        cell_[k] = s.cell();
+    }
+    if (f < label(live_.size()))
+    {
+        live_[f] = 1;
+    }
+    ++nParticleSteps_;
+    return allOut;
+}
+
+
+void Foam::fiberChainMap::syncParticles()
+{
+    if (!persistent_ || fullGather_)
+    {
+        // Every particle is current (the particle path), or synchronised
+        // since the last gather
+        return;
+    }
+    const Vector<label>& D = mesh_.solutionD();
+    for (int f = 0; f < fibers_.nFibers(); ++f)
+    {
+        if (!live_[f])
+        {
+            bool anyParked = false;
+            moveFiber(D, f, anyParked);
+            --nParticleSteps_;
+            if (anyParked)
+            {
+                parked_.push_back(label(fibers_.id[f]));
+            }
+        }
+    }
+    fullGather_ = true;
+    ++nSyncs_;
 }
 
 
@@ -420,7 +644,7 @@ fiberCore::Vector3 Foam::fiberChainMap::firstHinge
 
 
 
-void Foam::fiberChainMap::gather
+void Foam::fiberChainMap::gatherAll
 (
     Cloud<fiberSegment>& cloud,
     const scalar E,
@@ -489,6 +713,14 @@ void Foam::fiberChainMap::gather
     );
     fibers_.nextId = std::max(fibers_.nextId, long(nextFiberId));
     orderByCell();
+    live_.assign(fibers_.nFibers(), 1);
+    cell_.setSize(label(segs_.size()));
+    forAll(cell_, k)
+    {
+        cell_[k] = segs_[k]->cell();
+    }
+    fullGather_ = false;
+    moveAll_ = false;
 
     if (nProjected_ > 0 && nProjectedLogged_ == 0)
     {
@@ -500,6 +732,90 @@ void Foam::fiberChainMap::gather
             << " into the plane" << endl;
         nProjectedLogged_ = nProjected_;
     }
+}
+
+
+void Foam::fiberChainMap::regather
+(
+    const int f,
+    const scalar E,
+    const scalar sigmaU,
+    const word& cloudName
+)
+{
+    // As gatherAll reads the fiber (3-D, no projection), in its place
+    const int k0 = fibers_.segBegin(f);
+    const int N = fibers_.nSegments(f);
+    const label fiberId = label(fibers_.id[f]);
+    chain_.assign(&segs_[k0], &segs_[k0] + N);
+    readChain(fiberId, cloudName);
+    const label ref = referenceSegment();
+    const fiberCore::Vector3 x0 = firstHinge(ref);
+    xform_.assign(chain_.size(), -1);
+    if (rotational_)
+    {
+        unwrapRotational(x0, ref);
+    }
+    int h = fibers_.hingeBegin(f);
+    fibers_.x[h] = x0;
+    for (label i = 0; i < N; ++i, ++h)
+    {
+        const int k = k0 + i;
+        const fiberSegment& s = *chain_[i];
+        fibers_.p[k] = dirs_[i].normalized();
+        fibers_.l[k] = lengths_[i];
+        fibers_.x[h + 1] = fibers_.x[h] + lengths_[i]*fibers_.p[k];
+        if (xform_[i] >= 0)
+        {
+            const periodicTransform& T = shifts_[xform_[i]];
+            fibers_.v[k] = toEigen(T.rotate(s.v()));
+            fibers_.w[k] = toEigen(T.rotate(s.w()));
+            fibers_.vHist[k] = toEigen(T.rotate(s.vHist()));
+            fibers_.wHist[k] = toEigen(T.rotate(s.wHist()));
+        }
+        else
+        {
+            fibers_.v[k] = toEigen(s.v());
+            fibers_.w[k] = toEigen(s.w());
+            fibers_.vHist[k] = toEigen(s.vHist());
+            fibers_.wHist[k] = toEigen(s.wHist());
+        }
+        family_[k] = s.family();
+        familyIndex_[k] = s.familyIndex();
+        cell_[k] = s.cell();
+    }
+    fibers_.hasHistory[f] = chain_[0]->hasHistory() ? 1 : 0;
+    fibers_.material[f].d = chain_[0]->diameter();
+    fibers_.material[f].E = E;
+    fibers_.material[f].sigmaU = sigmaU;
+}
+
+
+void Foam::fiberChainMap::gather
+(
+    Cloud<fiberSegment>& cloud,
+    const scalar E,
+    const scalar sigmaU,
+    const label nextFiberId
+)
+{
+    if (!persistent_ || fullGather_)
+    {
+        gatherAll(cloud, E, sigmaU, nextFiberId);
+        return;
+    }
+
+    // The FiberSet is the state; a fiber the last scatter moved on the
+    // particle path is read again from its particles (wrapped through a
+    // cyclic, parked segments skipped), as gatherAll would
+    for (int f = 0; f < fibers_.nFibers(); ++f)
+    {
+        if (live_[f])
+        {
+            regather(f, E, sigmaU, cloud.name());
+        }
+    }
+    fibers_.nextId = std::max(fibers_.nextId, long(nextFiberId));
 }
 
 
@@ -515,56 +831,58 @@ Foam::label Foam::fiberChainMap::scatter
     label nRemoved = 0;
     exits_.clear();
     parked_.clear();
+    const bool all = !persistent_ || moveAll_;
+    if (all)
+    {
+        live_.assign(fibers_.nFibers(), 1);
+    }
     for (int o = 0; o < fibers_.nFibers(); ++o)
     {
         const int f = fiberInOrder(o);
-        const int k0 = fibers_.segBegin(f);
-        const int h0 = fibers_.hingeBegin(f);
-        const int N = fibers_.nSegments(f);
-        bool allOut = true;
-        bool anyParked = false;
-        for (label i = 0; i < N; ++i)
+        if (!all && walkFiber(f))
         {
-            const int k = k0 + i;
-            const fiberSegment& s = moveSegment(D, f, i, k, h0 + i);
-            allOut = allOut && s.status() == fiberCloud::statusOutlet;
-            anyParked =
-                anyParked || s.status() == fiberCloud::statusBeyondWall;
+            // Inside the mesh: the particles wait for the next sync
+            continue;
         }
+        bool anyParked = false;
+        const bool allOut = moveFiber(D, f, anyParked);
         if (anyParked)
         {
             parked_.push_back(label(fibers_.id[f]));
         }
         if (allOut)
         {
+            const int k0 = fibers_.segBegin(f);
+            const int N = fibers_.nSegments(f);
             recordExit(f, k0, N);
             removed.insert(removed.end(), &segs_[k0], &segs_[k0] + N);
             ++nRemoved;
             lengthOut += fibers_.contourLength(f);
         }
     }
+    if (all || nRemoved)
+    {
+        // The fibers change (removed, renumbered): every particle current,
+        // the next gather reads them
+        syncParticles();
+        fullGather_ = true;
+    }
     for (fiberSegment* s : removed)
     {
         cloud.deleteParticle(*s);
     }
-    segs_.clear();
+    if (fullGather_)
+    {
+        segs_.clear();
+    }
     return nRemoved;
 }
 
 
 Foam::labelUList Foam::fiberChainMap::cells(const int f)
 {
-    const int N = fibers_.nSegments(f);
-    const int k0 = fibers_.segBegin(f);
-    if (cells_.size() < N)
-    {
-        cells_.setSize(2*N);
-    }
-    for (label i = 0; i < N; ++i)
-    {
-        cells_[i] = segs_[k0 + i]->cell();
-    }
-    return labelUList(cells_.begin(), N);
+    // Contiguous per fiber
+    return labelUList(&cell_[fibers_.segBegin(f)], fibers_.nSegments(f));
 }
 
 

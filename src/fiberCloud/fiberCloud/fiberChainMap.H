@@ -47,6 +47,24 @@ Description
     segment 0 (mesh data of neighbouring fibers stays in cache; no result
     depends on it).
 
+    Persistent data path (dataPath persistent, the default on a 3-D mesh;
+    docs/openfoam-layer.md "The data path"): the FiberSet is the state and
+    persists across steps; the particles are its view. Each segment keeps
+    the cell of its centre (cell_), found each step by a face-neighbour
+    walk from its old cell (a findCell fallback, counted, when the walk
+    does not end in maxWalk steps). A fiber none of whose segment centres
+    leaves the mesh by the walk is not tracked: its particles are stale.
+    A fiber with a centre beyond a boundary face (a cyclic, wall, outlet),
+    or with a parked segment, takes the particle path above for that step
+    (its particles are tracked, relocated, parked or removed) and is
+    re-gathered from its particles in the next gather, exactly as every
+    fiber is on the particle path. syncParticles() moves every stale
+    particle to its segment and writes its fields (writes; after outlet
+    removals and splits), and the next gather then reads every fiber from
+    the particles, as a restart from that time does: restarts stay bit
+    for bit. dataPath particles (and a 2-D mesh) gathers and tracks every
+    fiber every step.
+
 SourceFiles
     fiberChainMap.C
 
@@ -123,6 +141,47 @@ class fiberChainMap
         scalar maxOutOfPlane_;
 
 
+        // The persistent data path
+
+            //- On: the FiberSet persists, particles synchronised on demand
+            const bool persistent_;
+
+            //- The next gather reads every fiber from the particles
+            bool fullGather_;
+
+            //- The next scatter moves every particle (a split renumbered
+            //  the fibers)
+            bool moveAll_;
+
+            //- Per fiber: its particles hold its state (moved by the last
+            //  scatter or sync); else stale
+            std::vector<char> live_;
+
+            //- Per segment: the cell of its centre
+            labelList cell_;
+
+            //- The walk's face planes, contiguous per cell: cell c's are
+            //  planes_[planeStart_[c] .. planeStart_[c+1]-1]
+            struct facePlane
+            {
+                vector n;       //!< unit normal out of the cell
+                scalar d;       //!< n & face centre
+                label next;     //!< the cell beyond (-1: a boundary face)
+            };
+            std::vector<facePlane> planes_;
+
+            //- The mesh's bounding box: a point outside is in no cell
+            boundBox bounds_;
+            std::vector<label> planeStart_;
+
+            //- Counters: segment walks, findCell fallbacks, fiber steps on
+            //  the particle path, syncs of all particles
+            label nWalks_;
+            label nFallbacks_;
+            label nParticleSteps_;
+            label nSyncs_;
+
+
         // Workspace (kept between steps)
 
             struct segmentRef
@@ -136,7 +195,7 @@ class fiberChainMap
             std::vector<fiberCore::Vector3> dirs_;
             std::vector<label> xform_;
             std::vector<double> lengths_;
-            labelList cells_;
+            std::vector<label> newCells_;
 
 
     // Private Member Functions
@@ -176,7 +235,8 @@ class fiberChainMap
         void orderByCell();
 
         //- Write the fiber state of segment k (fiber f, index i) into its
-        //  particle
+        //  particle (the hinge angle, output only, at syncs and on the
+        //  particle path)
         void writeSegment(const int f, const int i, const int k);
 
         //- The particle stopped on a boundary face short of its centre c:
@@ -195,6 +255,44 @@ class fiberChainMap
             const int h
         );
 
+        //- Fill planes_ (persistent path)
+        void makePlanes();
+
+        //- The cell holding point c, by a face-neighbour walk from cell
+        //  celli: -1 beyond a boundary face, -2 not found in maxWalk steps
+        label walk(label celli, const point& c) const;
+
+        //- The cell holding p (-1: outside the mesh): a walk from hint
+        //  (persistent path, hint >= 0) when it ends in a cell, else the
+        //  octree (findCell)
+        label locate(const point& p, const label hint) const;
+
+        //- Persistent path: the new cells of fiber f's segment centres
+        //  into cell_ (false, nothing changed: a centre beyond a boundary)
+        bool walkFiber(const int f);
+
+        //- The particle path for fiber f: track its particles; true if all
+        //  are beyond outlets, anyParked if one is beyond another boundary
+        bool moveFiber(const Vector<label>& D, const int f, bool& anyParked);
+
+        //- Re-read fiber f (the same segments) from its particles
+        void regather
+        (
+            const int f,
+            const scalar E,
+            const scalar sigmaU,
+            const word& cloudName
+        );
+
+        //- Every particle: gather as at a restart
+        void gatherAll
+        (
+            Cloud<fiberSegment>& cloud,
+            const scalar E,
+            const scalar sigmaU,
+            const label nextFiberId
+        );
+
         //- Scatter: the outlet exit of fiber f (its N particles from
         //  segment k0 parked on the outlet faces) into exits_
         void recordExit(const int f, const int k0, const int N);
@@ -204,7 +302,8 @@ public:
 
     // Constructors
 
-        explicit fiberChainMap(const fvMesh& mesh);
+        //- persistent: dataPath persistent (ignored on a 2-D mesh)
+        fiberChainMap(const fvMesh& mesh, const bool persistent = false);
 
 
     // Member Functions
@@ -284,10 +383,45 @@ public:
             return int(order_.size()) == fibers_.nFibers() ? order_[o] : o;
         }
 
-        //- Forget the cell order (the fibers were renumbered by a split)
+        //- Forget the cell order (the fibers were renumbered by a split:
+        //  the next scatter moves every particle)
         void forgetOrder()
         {
             order_.clear();
+            moveAll_ = true;
+        }
+
+        //- Move every stale particle to its segment and write the fibers'
+        //  fields into the particles (writes, function objects that read
+        //  the cloud); the next gather reads every fiber from them
+        void syncParticles();
+
+        //- The FiberSet persists between steps
+        bool persistent() const
+        {
+            return persistent_;
+        }
+
+        //- Data path counters: segment walks, findCell fallbacks, fiber
+        //  steps on the particle path, syncs
+        label nWalks() const
+        {
+            return nWalks_;
+        }
+
+        label nFallbacks() const
+        {
+            return nFallbacks_;
+        }
+
+        label nParticleSteps() const
+        {
+            return nParticleSteps_;
+        }
+
+        label nSyncs() const
+        {
+            return nSyncs_;
         }
 
         //- The cells of fiber f's segments

@@ -134,7 +134,7 @@ void Foam::fiberCloud::warnUnknownKeywords(const dictionary& dict) const
             "bending", "contact", "friction", "wall", "breakage",
             "logInterval", "orientationInterval", "eulerianFields",
             "profile", "guard", "outletPatches", "crossings", "freeSurface",
-            "accuracy", "adjustTimeStepCoeffs"
+            "accuracy", "adjustTimeStepCoeffs", "dataPath"
         }
     );
     warnUnknown(dict.subDict("material"), {"rho", "E", "sigmaU"});
@@ -321,10 +321,23 @@ void Foam::fiberCloud::readProperties()
     );
     eulerianFields_ = fiberEulerianFields::select(dict);
     profile_.enable(dict.getOrDefault<bool>("profile", false));
+    {
+        const word path(dict.getOrDefault<word>("dataPath", "persistent"));
+        if (path != "persistent" && path != "particles")
+        {
+            FatalIOErrorInFunction(dict)
+                << "dataPath " << path << ": expected persistent (the"
+                << " fibers kept between steps, the default) or particles"
+                << " (every step gathers and tracks every particle)"
+                << exit(FatalIOError);
+        }
+        persistent_ = path == "persistent";
+    }
     Info<< "    logInterval " << logInterval << ", orientationInterval "
         << orientationInterval << ", eulerianFields "
         << flatOutput(eulerianFields_)
         << (profile_.on() ? ", profile on" : "")
+        << ", dataPath " << (persistent_ ? "persistent" : "particles")
         << nl << endl;
     log_.reset(new fiberProgressLog(name(), logInterval));
     orientations_.reset
@@ -370,7 +383,7 @@ void Foam::fiberCloud::makeStepper()
 
 void Foam::fiberCloud::start()
 {
-    map_.reset(new fiberChainMap(mesh_));
+    map_.reset(new fiberChainMap(mesh_, persistent_));
     const List<periodicTransform>& shifts = map_->shifts();
     if (shifts.size())
     {
@@ -910,6 +923,7 @@ Foam::fiberCloud::fiberCloud
     presetStrain_(0),
     nFibersNow_(0),
     nSegmentsNow_(0),
+    persistent_(true),
     gasWarned_(false),
     nProjected_(0),
     maxProjection_(0)
@@ -1028,11 +1042,13 @@ void Foam::fiberCloud::evolve(const label nSubCycles)
     state_.advance(t0, dt);
     const double tp = profile_.start();
 
-    // The next step after a write rebuilds the neighbour list, as a
-    // restart from this time does (bit-for-bit restarts)
+    // The next step after a write rebuilds the neighbour list and reads
+    // the fibers from the particles, as a restart from this time does
+    // (bit-for-bit restarts)
     if (runTime.writeTime())
     {
         contacts_->requestRebuild();
+        map_->syncParticles();
     }
     report(nSub, removedBefore);
     if (profile_.on())
@@ -1041,6 +1057,13 @@ void Foam::fiberCloud::evolve(const label nSubCycles)
         if (log_->due(state_.nEvolve()))
         {
             log_->write(profile_);
+            Info<< "fiberCloud " << name() << ": data path "
+                << (map_->persistent() ? "persistent" : "particles")
+                << ": segment cell walks " << map_->nWalks()
+                << ", findCell fallbacks " << map_->nFallbacks()
+                << ", fiber steps on the particle path "
+                << map_->nParticleSteps() << ", particle syncs "
+                << map_->nSyncs() << endl;
         }
     }
 }
@@ -1065,6 +1088,10 @@ void Foam::fiberCloud::writeFields() const
 {
     if (stepper_)
     {
+        // The particles hold the fibers' state (a write the cloud was not
+        // told of in evolve, e.g. at the end of a run)
+        map_->syncParticles();
+
         // Nothing wrong is written: the invariants first (a stop here
         // leaves this time without its completion marker)
         guard_->checkInvariants

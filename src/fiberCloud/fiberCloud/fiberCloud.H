@@ -234,6 +234,11 @@ class fiberCloud
         //- Per-phase CPU timers (switch profile, default off)
         fiberProfile profile_;
 
+        //- dataPath persistent (default): the FiberSet persists across
+        //  steps and the particles are synchronised on demand; particles:
+        //  every step gathers and tracks every particle
+        bool persistent_;
+
         //- Eulerian fields written at write times (keyword eulerianFields,
         //  see fiberEulerianFields; empty: none)
         wordList eulerianFields_;
