@@ -17,6 +17,14 @@ namespace
     //- Walk steps before the findCell fallback (a segment centre moves a
     //  fraction of a cell per step)
     const Foam::label maxWalk = 64;
+
+    //- Persistent path: a direction that is a unit vector to roundoff is
+    //  the FiberSet's own, kept bit for bit (normalising it again would
+    //  change its last bits); any other is normalised
+    fiberCore::Vector3 unitDirection(const fiberCore::Vector3& d)
+    {
+        return std::abs(d.squaredNorm() - 1) <= 1e-12 ? d : d.normalized();
+    }
 }
 
 
@@ -160,7 +168,14 @@ Foam::label Foam::fiberChainMap::referenceSegment() const
 
 fiberCore::Vector3 Foam::fiberChainMap::firstHinge(const label ref) const
 {
-    return firstHinge(chain_[ref]->startHinge(), dirs_, lengths_, ref);
+    // Persistent path: the FiberSet's own hinge, written with the
+    // particle (bit-for-bit restarts); else from the tracked position
+    const fiberSegment& s = *chain_[ref];
+    return firstHinge
+    (
+        persistent_ && s.hingeKnown() ? s.hinge() : s.startHinge(),
+        dirs_, lengths_, ref
+    );
 }
 
 
@@ -213,7 +228,17 @@ void Foam::fiberChainMap::addChain
     const bool toPlane
 )
 {
-    const int f = fibers_.addFiber(x0, dirs_, lengths_, m, fiberId);
+    if (persistent_)
+    {
+        for (fiberCore::Vector3& d : dirs_)
+        {
+            d = unitDirection(d);
+        }
+    }
+    const int f = fibers_.addFiber
+    (
+        x0, dirs_, lengths_, m, fiberId, !persistent_
+    );
 
     // Rates and AB2 history from the particles (written at write times: a
     // restart continues exactly), in the reference frame
@@ -293,6 +318,10 @@ void Foam::fiberChainMap::writeSegment(const int f, const int i, const int k)
     s.family() = family_[k];
     s.familyIndex() = familyIndex_[k];
     s.hingeAngle() = i == 0 ? 0 : fibers_.hingeAngle(f, i);
+    if (persistent_)
+    {
+        s.hinge() = toFoam(fibers_.x[fibers_.hingeBegin(f) + i]);
+    }
     s.status() = family_[k] >= 0
         ? fiberCloud::statusInFamily : fiberCloud::statusActive;
 }
@@ -330,6 +359,10 @@ void Foam::fiberChainMap::leaveThroughBoundary(fiberSegment& s, const point& c)
     if (celli >= 0)
     {
         s.relocate(target, celli);
+        if (used >= 0 && s.hingeKnown())
+        {
+            s.hinge() = shifts_[used].map(s.hinge());
+        }
         if (used >= 0 && shifts_[used].rotates)
         {
             // Into the frame of the cell that holds it
@@ -391,6 +424,13 @@ Foam::fiberSegment& Foam::fiberChainMap::moveSegment
     )
     {
         leaveThroughBoundary(s, c);
+    }
+    else if (persistent_)
+    {
+        // At its centre: placed from its cell's centre, so that the
+        // position does not depend on where the stale particle was (a
+        // restart from any write gives the same positions)
+        place(s, c, s.cell());
     }
     return s;
 }
@@ -482,6 +522,27 @@ Foam::label Foam::fiberChainMap::locate
 }
 
 
+void Foam::fiberChainMap::place
+(
+    fiberSegment& s,
+    const point& c,
+    const label celli
+) const
+{
+    // Behind every face plane of the cell (its centre is too): the track
+    // from the centre stays inside it. Else (a warped or concave cell)
+    // tracked from where the particle is
+    if (walk(celli, c) == celli)
+    {
+        s.relocate(c, celli);
+    }
+    else
+    {
+        s.track(c - s.position(), 0);
+    }
+}
+
+
 bool Foam::fiberChainMap::walkFiber(const int f)
 {
     const int k0 = fibers_.segBegin(f);
@@ -566,18 +627,27 @@ void Foam::fiberChainMap::syncParticles()
         // since the last gather
         return;
     }
-    const Vector<label>& D = mesh_.solutionD();
     for (int f = 0; f < fibers_.nFibers(); ++f)
     {
         if (!live_[f])
         {
-            bool anyParked = false;
-            moveFiber(D, f, anyParked);
-            --nParticleSteps_;
-            if (anyParked)
+            // Its centres are in the cells the walk found: placed there
+            // (as after a track, without one)
+            const int k0 = fibers_.segBegin(f);
+            const int h0 = fibers_.hingeBegin(f);
+            for (label i = 0; i < fibers_.nSegments(f); ++i)
             {
-                parked_.push_back(label(fibers_.id[f]));
+                const int k = k0 + i;
+                writeSegment(f, i, k);
+                place
+                (
+                    *segs_[k],
+                    toFoam(fibers_.x[h0 + i])
+                  + 0.5*fibers_.l[k]*toFoam(fibers_.p[k]),
+                    cell_[k]
+                );
             }
+            live_[f] = 1;
         }
     }
     fullGather_ = true;
@@ -762,7 +832,7 @@ void Foam::fiberChainMap::regather
     {
         const int k = k0 + i;
         const fiberSegment& s = *chain_[i];
-        fibers_.p[k] = dirs_[i].normalized();
+        fibers_.p[k] = unitDirection(dirs_[i]);
         fibers_.l[k] = lengths_[i];
         fibers_.x[h + 1] = fibers_.x[h] + lengths_[i]*fibers_.p[k];
         if (xform_[i] >= 0)

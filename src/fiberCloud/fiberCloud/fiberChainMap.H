@@ -267,6 +267,10 @@ class fiberChainMap
         //  octree (findCell)
         label locate(const point& p, const label hint) const;
 
+        //- Put particle s at c in cell celli, its position a function of
+        //  (c, celli) only (persistent path)
+        void place(fiberSegment& s, const point& c, const label celli) const;
+
         //- Persistent path: the new cells of fiber f's segment centres
         //  into cell_ (false, nothing changed: a centre beyond a boundary)
         bool walkFiber(const int f);

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "fiberSegment.H"
+#include <limits>
 #include "Cloud.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -43,7 +44,8 @@ Foam::fiberSegment::fiberSegment
     wHist_(Zero),
     length_(length),
     diameter_(diameter),
-    hingeAngle_(0)
+    hingeAngle_(0),
+    hinge_(vector::uniform(std::numeric_limits<scalar>::quiet_NaN()))
 {}
 
 

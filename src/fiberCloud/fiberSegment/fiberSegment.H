@@ -29,7 +29,9 @@ Description
                                   wall contact pushes it back)
         hingeAngle     | scalar | angle at the segment's start hinge [rad]
                                   (0 for segment 0)
-        startHinge     | vector | start hinge x_i [m] (output only)
+        startHinge     | vector | start hinge x_i [m]: the FiberSet's value,
+                                  bit for bit (the persistent data path reads
+                                  it at a restart; absent: from the position)
         v, w           | vector | start-hinge and angular velocity of the
                                   last step (friction) [m/s], [1/s]
         vHist, wHist   | vector | Adams-Bashforth 2 history (restart)
@@ -107,6 +109,10 @@ class fiberSegment
 
         //- Angle at the start hinge [rad]
         scalar hingeAngle_;
+
+        //- Start hinge x_i as the FiberSet holds it [m] (NaN: not known,
+        //  e.g. seeded; then startHinge() from the position)
+        vector hinge_;
 
 
 public:
@@ -304,6 +310,22 @@ public:
         }
 
         //- Start hinge x_i = c_i - (l_i/2) p_i
+        //- The exact start hinge (valid: hingeKnown())
+        const vector& hinge() const
+        {
+            return hinge_;
+        }
+
+        vector& hinge()
+        {
+            return hinge_;
+        }
+
+        bool hingeKnown() const
+        {
+            return hinge_.x() == hinge_.x();
+        }
+
         vector startHinge() const
         {
             return position() - 0.5*length_*direction_;

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "fiberSegment.H"
+#include <limits>
 #include "IOstreams.H"
 #include "IOField.H"
 #include "Cloud.H"
@@ -42,7 +43,8 @@ Foam::fiberSegment::fiberSegment
     wHist_(Zero),
     length_(0),
     diameter_(0),
-    hingeAngle_(0)
+    hingeAngle_(0),
+    hinge_(vector::uniform(std::numeric_limits<scalar>::quiet_NaN()))
 {
     if (readFields)
     {
@@ -50,7 +52,8 @@ Foam::fiberSegment::fiberSegment
         {
             is  >> fiberId_ >> segmentIndex_ >> status_ >> hasHistory_
                 >> family_ >> familyIndex_ >> direction_ >> v_ >> w_
-                >> vHist_ >> wHist_ >> length_ >> diameter_ >> hingeAngle_;
+                >> vHist_ >> wHist_ >> length_ >> diameter_ >> hingeAngle_
+                >> hinge_;
         }
         else if (!is.checkLabelSize<>() || !is.checkScalarSize<>())
         {
@@ -71,6 +74,7 @@ Foam::fiberSegment::fiberSegment
             readRawScalar(is, &length_);
             readRawScalar(is, &diameter_);
             readRawScalar(is, &hingeAngle_);
+            readRawScalar(is, hinge_.data(), vector::nComponents);
 
             is.endRawRead();
         }
@@ -146,6 +150,12 @@ void Foam::fiberSegment::readFields(Cloud<fiberSegment>& c)
     optional("vHist", vHist, vector::zero);
     optional("wHist", wHist, vector::zero);
     optional("hingeAngle", hingeAngle, scalar(0));
+    IOField<vector> hinge(c.fieldIOobject("startHinge", IOobject::NO_READ), 0);
+    optional
+    (
+        "startHinge", hinge,
+        vector::uniform(std::numeric_limits<scalar>::quiet_NaN())
+    );
 
     label i = 0;
     for (fiberSegment& p : c)
@@ -164,6 +174,7 @@ void Foam::fiberSegment::readFields(Cloud<fiberSegment>& c)
         p.vHist_ = vHist[i];
         p.wHist_ = wHist[i];
         p.hingeAngle_ = hingeAngle[i];
+        p.hinge_ = hinge[i];
         ++i;
     }
 }
@@ -221,7 +232,7 @@ void Foam::fiberSegment::writeFields(const Cloud<fiberSegment>& c)
         vHist[i] = p.vHist_;
         wHist[i] = p.wHist_;
         hingeAngle[i] = p.hingeAngle_;
-        startHinge[i] = p.startHinge();
+        startHinge[i] = p.hingeKnown() ? p.hinge_ : p.startHinge();
         ++i;
     }
 
@@ -263,7 +274,8 @@ Foam::Ostream& Foam::operator<<(Ostream& os, const fiberSegment& p)
             << token::SPACE << p.wHist_
             << token::SPACE << p.length_
             << token::SPACE << p.diameter_
-            << token::SPACE << p.hingeAngle_;
+            << token::SPACE << p.hingeAngle_
+            << token::SPACE << (p.hingeKnown() ? p.hinge_ : p.startHinge());
     }
     else
     {

@@ -23,7 +23,8 @@ int FiberSet::addFiber
     const std::vector<Vector3>& dirs,
     const std::vector<double>& lengths,
     const FiberMaterial& m,
-    long fiberId
+    long fiberId,
+    bool normalise
 )
 {
     const int N = int(dirs.size());
@@ -35,7 +36,7 @@ int FiberSet::addFiber
     x.push_back(x0);
     for (int i = 0; i < N; ++i)
     {
-        const Vector3 pi = dirs[i].normalized();
+        const Vector3 pi = normalise ? dirs[i].normalized() : dirs[i];
         p.push_back(pi);
         l.push_back(lengths[i]);
         x.push_back(x.back() + lengths[i]*pi);

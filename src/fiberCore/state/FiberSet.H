@@ -101,14 +101,17 @@ public:
     // Construction
 
         //- Append a fiber with start hinge x0, directions p (normalised
-        //  here) and lengths l; returns its fiber index. id < 0: next id
+        //  here unless normalise is false: the caller's unit vectors kept
+        //  bit for bit) and lengths l; returns its fiber index. id < 0:
+        //  next id
         int addFiber
         (
             const Vector3& x0,
             const std::vector<Vector3>& dirs,
             const std::vector<double>& lengths,
             const FiberMaterial& m,
-            long fiberId = -1
+            long fiberId = -1,
+            bool normalise = true
         );
 
         //- Append a straight fiber of contour length L in nSeg equal segments

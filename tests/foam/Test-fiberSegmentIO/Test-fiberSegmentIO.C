@@ -77,6 +77,7 @@ struct expected
     vector vHist;
     vector wHist;
     scalar hingeAngle;
+    vector hinge;
 };
 
 List<expected> knownSegments(const fvMesh& mesh)
@@ -101,6 +102,7 @@ List<expected> knownSegments(const fvMesh& mesh)
         e[k].vHist = e[k].v*(1 + 1.0/11.0);
         e[k].wHist = e[k].w*(1 - 1.0/13.0);
         e[k].hingeAngle = std::atan(1.0)*k/9.0;
+        e[k].hinge = e[k].c - 0.5*e[k].l*e[k].p + vector(1e-3/3.0, 0, -k/7.0);
     }
     return e;
 }
@@ -122,7 +124,8 @@ bool sameSegment
      && s.family() == e.family && s.familyIndex() == e.familyIndex
      && near(s.v(), e.v, relTol) && near(s.w(), e.w, relTol)
      && near(s.vHist(), e.vHist, relTol) && near(s.wHist(), e.wHist, relTol)
-     && near(s.hingeAngle(), e.hingeAngle, relTol);
+     && near(s.hingeAngle(), e.hingeAngle, relTol)
+     && near(s.hinge(), e.hinge, relTol);
 }
 
 
@@ -137,6 +140,7 @@ void setState(fiberSegment& s, const expected& e)
     s.vHist() = e.vHist;
     s.wHist() = e.wHist;
     s.hingeAngle() = e.hingeAngle;
+    s.hinge() = e.hinge;
 }
 
 template<class T>
@@ -210,6 +214,10 @@ void streamRoundTrips(const fvMesh& mesh)
         appendRaw<float>(buf, e.l);
         appendRaw<float>(buf, e.d);
         appendRaw<float>(buf, e.hingeAngle);
+        for (direction i = 0; i < 3; ++i)
+        {
+            appendRaw<float>(buf, e.hinge[i]);
+        }
         buf += ")";
 
         IStringStream is(buf, IOstream::BINARY);
