@@ -318,10 +318,7 @@ void Foam::fiberChainMap::writeSegment(const int f, const int i, const int k)
     s.family() = family_[k];
     s.familyIndex() = familyIndex_[k];
     s.hingeAngle() = i == 0 ? 0 : fibers_.hingeAngle(f, i);
-    if (persistent_)
-    {
-        s.hinge() = toFoam(fibers_.x[fibers_.hingeBegin(f) + i]);
-    }
+    s.hinge() = toFoam(fibers_.x[fibers_.hingeBegin(f) + i]);
     s.status() = family_[k] >= 0
         ? fiberCloud::statusInFamily : fiberCloud::statusActive;
 }
@@ -714,16 +711,8 @@ fiberCore::Vector3 Foam::fiberChainMap::firstHinge
 
 
 
-void Foam::fiberChainMap::gatherAll
-(
-    Cloud<fiberSegment>& cloud,
-    const scalar E,
-    const scalar sigmaU,
-    const label nextFiberId
-)
+void Foam::fiberChainMap::clearFibers()
 {
-    sortSegments(cloud);
-
     // The FiberSet and the work arrays keep their storage between steps
     fibers_.x.clear();
     fibers_.p.clear();
@@ -742,6 +731,20 @@ void Foam::fiberChainMap::gatherAll
     toPlane_.clear();
     family_.clear();
     familyIndex_.clear();
+}
+
+
+void Foam::fiberChainMap::gatherAll
+(
+    Cloud<fiberSegment>& cloud,
+    const scalar E,
+    const scalar sigmaU,
+    const label nextFiberId
+)
+{
+    sortSegments(cloud);
+
+    clearFibers();
     forEachChain
     (
         byFiber_,

@@ -288,6 +288,9 @@ class fiberChainMap
             const word& cloudName
         );
 
+        //- Empty the FiberSet and the per-segment arrays
+        void clearFibers();
+
         //- Every particle: gather as at a restart
         void gatherAll
         (
@@ -399,6 +402,17 @@ public:
         //  fields into the particles (writes, function objects that read
         //  the cloud); the next gather reads every fiber from them
         void syncParticles();
+
+        //- Fiber f was translated rigidly (the free-surface rule): on the
+        //  persistent path its hinges become those a restart rebuilds
+        //  from its first (x_{i+1} = x_i + l_i p_i, bit for bit)
+        void moved(const int f)
+        {
+            if (persistent_)
+            {
+                fibers_.rebuildHinges(f);
+            }
+        }
 
         //- The FiberSet persists between steps
         bool persistent() const

@@ -607,15 +607,11 @@ void Foam::fiberCloud::step(const scalar t0, const scalar dt)
             (
                 all, f, map_->cells(f), *flowProvider_, t0 + dt
             );
-            if (moved > 0 && persistent_)
-            {
-                // The hinges as a restart rebuilds them from the first
-                all.rebuildHinges(f);
-            }
             if (moved > 0)
             {
                 ++nProjected_;
                 maxProjection_ = max(maxProjection_, moved);
+                map_->moved(f);
             }
         }
     }

@@ -88,6 +88,59 @@ Foam::fiberSegment::fiberSegment
 }
 
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+    using namespace Foam;
+
+    //- An optional field of the cloud (absent: every value def)
+    template<class Type>
+    void readOptional
+    (
+        Cloud<fiberSegment>& c,
+        const word& name,
+        IOField<Type>& field,
+        const Type& def
+    )
+    {
+        IOobject io(c.fieldIOobject(name, IOobject::READ_IF_PRESENT));
+        if (c.size() && io.typeHeaderOk<IOField<Type>>(true))
+        {
+            IOField<Type> f(io, true);
+            c.checkFieldIOobject(c, f);
+            field.transfer(f);
+        }
+        else
+        {
+            field.setSize(c.size(), def);
+        }
+    }
+
+    //- The fields that are also output: the hinge angle and the start
+    //  hinge (the FiberSet's, bit for bit: the persistent data path reads
+    //  it back; absent: NaN, not known)
+    void readOutputFields(Cloud<fiberSegment>& c)
+    {
+        IOField<scalar> angle(c.fieldIOobject("hingeAngle", IOobject::NO_READ), 0);
+        IOField<vector> hinge(c.fieldIOobject("startHinge", IOobject::NO_READ), 0);
+        readOptional(c, "hingeAngle", angle, scalar(0));
+        readOptional
+        (
+            c, "startHinge", hinge,
+            vector::uniform(std::numeric_limits<scalar>::quiet_NaN())
+        );
+        label i = 0;
+        for (fiberSegment& p : c)
+        {
+            p.hingeAngle() = angle[i];
+            p.hinge() = hinge[i];
+            ++i;
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::fiberSegment::readFields(Cloud<fiberSegment>& c)
@@ -140,7 +193,6 @@ void Foam::fiberSegment::readFields(Cloud<fiberSegment>& c)
     IOField<vector> w(c.fieldIOobject("w", IOobject::NO_READ), 0);
     IOField<vector> vHist(c.fieldIOobject("vHist", IOobject::NO_READ), 0);
     IOField<vector> wHist(c.fieldIOobject("wHist", IOobject::NO_READ), 0);
-    IOField<scalar> hingeAngle(c.fieldIOobject("hingeAngle", IOobject::NO_READ), 0);
     optional("status", status, label(0));
     optional("hasHistory", hasHistory, label(0));
     optional("family", family, label(-1));
@@ -149,13 +201,6 @@ void Foam::fiberSegment::readFields(Cloud<fiberSegment>& c)
     optional("w", w, vector::zero);
     optional("vHist", vHist, vector::zero);
     optional("wHist", wHist, vector::zero);
-    optional("hingeAngle", hingeAngle, scalar(0));
-    IOField<vector> hinge(c.fieldIOobject("startHinge", IOobject::NO_READ), 0);
-    optional
-    (
-        "startHinge", hinge,
-        vector::uniform(std::numeric_limits<scalar>::quiet_NaN())
-    );
 
     label i = 0;
     for (fiberSegment& p : c)
@@ -173,10 +218,9 @@ void Foam::fiberSegment::readFields(Cloud<fiberSegment>& c)
         p.w_ = w[i];
         p.vHist_ = vHist[i];
         p.wHist_ = wHist[i];
-        p.hingeAngle_ = hingeAngle[i];
-        p.hinge_ = hinge[i];
         ++i;
     }
+    readOutputFields(c);
 }
 
 
