@@ -411,6 +411,12 @@ Foam::fiberSegment& Foam::fiberChainMap::moveSegment
         }
     }
     writeSegment(f, i, k);
+    if (persistent_)
+    {
+        // From the centre of the segment's cell: where the track stops
+        // does not depend on where a stale particle was (restarts)
+        s.relocate(mesh_.cellCentres()[cell_[k]], cell_[k]);
+    }
 
     // Through the internal faces to the new centre
     s.track(c - s.position(), 0);
