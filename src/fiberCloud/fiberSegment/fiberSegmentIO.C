@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "fiberSegment.H"
+#include <limits>
 #include "IOstreams.H"
 #include "IOField.H"
 #include "Cloud.H"
@@ -42,7 +43,8 @@ Foam::fiberSegment::fiberSegment
     wHist_(Zero),
     length_(0),
     diameter_(0),
-    hingeAngle_(0)
+    hingeAngle_(0),
+    hinge_(vector::uniform(std::numeric_limits<scalar>::quiet_NaN()))
 {
     if (readFields)
     {
@@ -50,7 +52,8 @@ Foam::fiberSegment::fiberSegment
         {
             is  >> fiberId_ >> segmentIndex_ >> status_ >> hasHistory_
                 >> family_ >> familyIndex_ >> direction_ >> v_ >> w_
-                >> vHist_ >> wHist_ >> length_ >> diameter_ >> hingeAngle_;
+                >> vHist_ >> wHist_ >> length_ >> diameter_ >> hingeAngle_
+                >> hinge_;
         }
         else if (!is.checkLabelSize<>() || !is.checkScalarSize<>())
         {
@@ -71,6 +74,7 @@ Foam::fiberSegment::fiberSegment
             readRawScalar(is, &length_);
             readRawScalar(is, &diameter_);
             readRawScalar(is, &hingeAngle_);
+            readRawScalar(is, hinge_.data(), vector::nComponents);
 
             is.endRawRead();
         }
@@ -81,6 +85,59 @@ Foam::fiberSegment::fiberSegment
     }
 
     is.check(FUNCTION_NAME);
+}
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+    using namespace Foam;
+
+    //- An optional field of the cloud (absent: every value def)
+    template<class Type>
+    void readOptional
+    (
+        Cloud<fiberSegment>& c,
+        const word& name,
+        IOField<Type>& field,
+        const Type& def
+    )
+    {
+        IOobject io(c.fieldIOobject(name, IOobject::READ_IF_PRESENT));
+        if (c.size() && io.typeHeaderOk<IOField<Type>>(true))
+        {
+            IOField<Type> f(io, true);
+            c.checkFieldIOobject(c, f);
+            field.transfer(f);
+        }
+        else
+        {
+            field.setSize(c.size(), def);
+        }
+    }
+
+    //- The fields that are also output: the hinge angle and the start
+    //  hinge (the FiberSet's, bit for bit: the persistent data path reads
+    //  it back; absent: NaN, not known)
+    void readOutputFields(Cloud<fiberSegment>& c)
+    {
+        IOField<scalar> angle(c.fieldIOobject("hingeAngle", IOobject::NO_READ), 0);
+        IOField<vector> hinge(c.fieldIOobject("startHinge", IOobject::NO_READ), 0);
+        readOptional(c, "hingeAngle", angle, scalar(0));
+        readOptional
+        (
+            c, "startHinge", hinge,
+            vector::uniform(std::numeric_limits<scalar>::quiet_NaN())
+        );
+        label i = 0;
+        for (fiberSegment& p : c)
+        {
+            p.hingeAngle() = angle[i];
+            p.hinge() = hinge[i];
+            ++i;
+        }
+    }
 }
 
 
@@ -136,7 +193,6 @@ void Foam::fiberSegment::readFields(Cloud<fiberSegment>& c)
     IOField<vector> w(c.fieldIOobject("w", IOobject::NO_READ), 0);
     IOField<vector> vHist(c.fieldIOobject("vHist", IOobject::NO_READ), 0);
     IOField<vector> wHist(c.fieldIOobject("wHist", IOobject::NO_READ), 0);
-    IOField<scalar> hingeAngle(c.fieldIOobject("hingeAngle", IOobject::NO_READ), 0);
     optional("status", status, label(0));
     optional("hasHistory", hasHistory, label(0));
     optional("family", family, label(-1));
@@ -145,7 +201,6 @@ void Foam::fiberSegment::readFields(Cloud<fiberSegment>& c)
     optional("w", w, vector::zero);
     optional("vHist", vHist, vector::zero);
     optional("wHist", wHist, vector::zero);
-    optional("hingeAngle", hingeAngle, scalar(0));
 
     label i = 0;
     for (fiberSegment& p : c)
@@ -163,9 +218,9 @@ void Foam::fiberSegment::readFields(Cloud<fiberSegment>& c)
         p.w_ = w[i];
         p.vHist_ = vHist[i];
         p.wHist_ = wHist[i];
-        p.hingeAngle_ = hingeAngle[i];
         ++i;
     }
+    readOutputFields(c);
 }
 
 
@@ -221,7 +276,7 @@ void Foam::fiberSegment::writeFields(const Cloud<fiberSegment>& c)
         vHist[i] = p.vHist_;
         wHist[i] = p.wHist_;
         hingeAngle[i] = p.hingeAngle_;
-        startHinge[i] = p.startHinge();
+        startHinge[i] = p.hingeKnown() ? p.hinge_ : p.startHinge();
         ++i;
     }
 
@@ -263,7 +318,8 @@ Foam::Ostream& Foam::operator<<(Ostream& os, const fiberSegment& p)
             << token::SPACE << p.wHist_
             << token::SPACE << p.length_
             << token::SPACE << p.diameter_
-            << token::SPACE << p.hingeAngle_;
+            << token::SPACE << p.hingeAngle_
+            << token::SPACE << (p.hingeKnown() ? p.hinge_ : p.startHinge());
     }
     else
     {
