@@ -27,11 +27,17 @@ ETA, RHO = 100.0, 1000.0          # matrix [Pa s], [kg/m^3] (nu = eta/rho)
 H0, SPEED = 9.6e-3, 0.01          # gap at 100 % coverage [m], closing [m/s]
 T_END = 0.64                      # h = H0/3: 33 % coverage
 # The time step, the tutorial's one setting. The dissertation's 1e-4 s stops
-# (the guard) with today's contact law at 10 % bundle fraction near 50 %
+# (the guard) with the explicit contact law at 10 % bundle fraction near 50 %
 # coverage (contacts stiff under load, issue 11 section 3); 5e-5 s with
-# Bev 5 runs through. Re-run at 1e-4 when the contact work lands.
+# Bev 5 runs through, with Aev on the segment scale eta gdot_ref l^2 (the
+# default before the fiber-length scale eta gdot_ref L^2, 16 times larger
+# here). The implicit treatment (docs/core-contact.md section 9) runs the
+# contact setting at 1e-4 s but the friction setting stops on the guard's
+# overlap bound (a jammed pair near 60 % coverage, at 1e-4 and 5e-5 s
+# alike): not used yet.
 DT = 5e-5
 BEV = 5
+TREATMENT = "explicit"
 
 # Charge half-sizes a (x, the flow) and b (y, held by the mould), the
 # bundle fraction after seeding, the pre-compression and the step
@@ -95,7 +101,7 @@ timeFormat general; timePrecision 8; runTimeModifiable false;
 """)
 
 
-def cloudProperties(case, setting, flow, speed, rateRef):
+def cloudProperties(case, setting, flow, speed, rateRef, nSeg):
     hydro = "passiveTracer" if setting == "tracer" else "beadChain"
     bending = ("none" if setting == "tracer" else
                "linearHinge; linearHingeCoeffs { implicit true; }")
@@ -115,7 +121,7 @@ logInterval 500;
 """
     if contact:
         body += f"""
-contact {{ model excludedVolume; excludedVolumeCoeffs {{ shearRateRef {rateRef}; Bev {BEV}; }} }}
+contact {{ model excludedVolume; excludedVolumeCoeffs {{ shearRateRef {rateRef}; Bev {BEV}; treatment {TREATMENT}; Aev {ETA*rateRef*(L/nSeg)**2!r}; }} }}
 """
         body += (
             "friction { model coulomb; coulombCoeffs { mu 0.5; } }\n"
@@ -186,12 +192,12 @@ csvCoeffs {{ file "<constant>/fibers.csv"; diameter {D}; }}
     if a.stage == "pre":
         flow = (f"flow squeeze; precompress true; h0 {hPre}; "
                 f"closingSpeed {P['speedPre']}; startTime 0;")
-        cloudProperties(case, "pre", flow, P["speedPre"], P["speedPre"]/H0)
+        cloudProperties(case, "pre", flow, P["speedPre"], P["speedPre"]/H0, P["nSeg"])
         controlDict(case, 0, tPre, P["dt"], 1)
     else:
         flow = f"flow squeeze; h0 {H0}; closingSpeed {SPEED}; startTime 0;"
         # shearRateRef: the largest squeeze rate, |hdot|/h at 33 % (3.1 1/s)
-        cloudProperties(case, a.setting, flow, SPEED, round(SPEED/(H0/3), 2))
+        cloudProperties(case, a.setting, flow, SPEED, round(SPEED/(H0/3), 2), P["nSeg"])
         controlDict(case, 0, T_END, P["dt"], 4)
 
 

@@ -97,8 +97,11 @@ def main():
     ap.add_argument("--fraction", type=float, required=True)
     ap.add_argument("--scale", type=float, default=1.0)
     ap.add_argument("--strain", type=float, default=100.0)
-    ap.add_argument("--gdotDt", type=float, default=5e-4,
-                    help="gdot deltaT (contacts at 16 %% need <= 5e-4 today)")
+    ap.add_argument("--gdotDt", type=float, default=0.01,
+                    help="gdot deltaT (implicit contacts: <= 0.02 at 16 %%, "
+                         "docs/core-contact.md; explicit: <= 2.5e-4)")
+    ap.add_argument("--contactTreatment", default="implicit",
+                    choices=("implicit", "explicit"))
     ap.add_argument("--nSegments", type=int, default=16)
     ap.add_argument("--model", default="beadChain")
     ap.add_argument("--seed", type=int, default=1)
@@ -181,7 +184,7 @@ bending {{ model linearHinge; linearHingeCoeffs {{ implicit true; }} }}
 contact
 {{
     model       excludedVolume;
-    excludedVolumeCoeffs {{ shearRateRef {GDOT!r}; }}
+    excludedVolumeCoeffs {{ shearRateRef {GDOT!r}; treatment {a.contactTreatment}; }}
 }}
 friction {{ model coulomb; coulombCoeffs {{ mu {MU!r}; }} }}
 // The walls at y = +-Ly/2 (the Couette cylinders). They move with the

@@ -13,7 +13,7 @@ tutorial="$testDir/../../../tutorials/shearCell"
 rm -rf "$runDir" && mkdir -p "$runDir"
 cd "$runDir" || fail "no run directory"
 "$PYTHON" "$tutorial/shearCell.py" cell --fraction 0.16 --scale 0.5 \
-    --nSegments 4 --strain 5 --gdotDt 5e-4 --writeStrain 0.5 \
+    --nSegments 4 --strain 5 --gdotDt 0.01 --writeStrain 0.5 \
     --orientationStrain 0.1 > log.shearCell || fail "shearCell.py"
 cd cell || fail "no case"
 runStep blockMesh
