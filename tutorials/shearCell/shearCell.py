@@ -82,7 +82,8 @@ vertices ({verts});
 blocks (hex (0 1 2 3 4 5 6 7) ({n[0]} {n[1]} {n[2]}) simpleGrading (1 1 1));
 boundary
 (
-    walls {{ type wall; faces ((0 1 5 4) (3 7 6 2)); }}
+    bottom {{ type wall; faces ((0 1 5 4)); }}
+    top {{ type wall; faces ((3 7 6 2)); }}
     inlet {{ type cyclic; neighbourPatch outlet; faces ((0 4 7 3)); }}
     outlet {{ type cyclic; neighbourPatch inlet; faces ((1 2 6 5)); }}
     back {{ type cyclic; neighbourPatch front; faces ((0 3 2 1)); }}
@@ -187,11 +188,17 @@ contact
     excludedVolumeCoeffs {{ shearRateRef {GDOT!r}; treatment {a.contactTreatment}; }}
 }}
 friction {{ model coulomb; coulombCoeffs {{ mu {MU!r}; }} }}
-// The walls at y = +-Ly/2 (the Couette cylinders). They move with the
-// flow (+-gdot Ly/2); until the contact branch gives the wall and friction
-// law the wall's velocity, they act as walls at rest in the normal
-// direction (friction against them opposes the fiber's full velocity)
-wall {{ model wallPlanes; }}
+// The walls at y = +-Ly/2 (the Couette cylinders) slide with the flow,
+// u = gdot y: +-gdot Ly/2 (the wall friction and the implicit response act
+// on the slip relative to them)
+wall
+{{
+    model wallPlanes;
+    wallPlanesCoeffs
+    {{
+        velocity {{ top ({GDOT*ly/2!r} 0 0); bottom ({-GDOT*ly/2!r} 0 0); }}
+    }}
+}}
 logInterval         {writeEvery};
 orientationInterval {orientEvery};
 """)

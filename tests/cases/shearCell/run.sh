@@ -27,6 +27,21 @@ then
 fi
 grep -q "axis 1 of the box .* is not a translational cyclic pair" log.fiberSeed.bad \
     || fail "no FatalIOError naming the periodic axis (log.fiberSeed.bad)"
+# The sliding walls: the log names each wall velocity; a velocity along a
+# wall's normal stops with a FatalIOError naming the patch
+grep -q "patch top slides at (0.0019375 0 0)" log.fiberFoam \
+    || fail "the top wall's velocity (gdot Ly/2 along x) is not in the log"
+cp -r . ../badVelocity && (
+    cd ../badVelocity || exit 1
+    rm -rf [1-9]* 0.[0-9]*
+    sed -i 's/top (\([^ ]*\) 0 0)/top (\1 1e-3 0)/' constant/fiberCloudProperties
+    if fiberFoam > log.fiberFoam.bad 2>&1
+    then
+        fail "fiberFoam accepted a wall velocity along the wall's normal"
+    fi
+    grep -q "of wall patch top has a component" log.fiberFoam.bad \
+        || fail "no FatalIOError naming the wall patch (badVelocity/log.fiberFoam.bad)"
+) || fail "badVelocity"
 cd "$runDir" || fail "no run directory"
 "$PYTHON" "$testDir/diagonal.py" write diagonal "$testDir/../fiberCases" \
     || fail "diagonal.py write"

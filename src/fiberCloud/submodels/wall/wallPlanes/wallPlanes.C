@@ -112,6 +112,7 @@ void Foam::wallModels::wallPlanes::addPatchPlanes
                 fiberCore::Vector3(n.x(), n.y(), n.z())
             }
         );
+        planePatch_.push_back(pp.name());
         Info<< "    wallPlanes: patch " << pp.name() << ", point " << c
             << ", normal " << n << endl;
     }
@@ -176,6 +177,50 @@ void Foam::wallModels::wallPlanes::readMoving
 }
 
 
+void Foam::wallModels::wallPlanes::readVelocity()
+{
+    const dictionary* vd = coeffs_.findDict("velocity", keyType::LITERAL);
+    if (!vd)
+    {
+        return;
+    }
+    for (const word& name : vd->toc())
+    {
+        const vector U = vd->get<vector>(name, keyType::LITERAL);
+        label n = 0;
+        for (size_t k = 0; k < planes_.size(); ++k)
+        {
+            if (planePatch_[k] != name)
+            {
+                continue;
+            }
+            fiberCore::WallPlane& pl = planes_[k];
+            const fiberCore::Vector3 u(U.x(), U.y(), U.z());
+            if (std::abs(u.dot(pl.normal)) > 1e-9*u.norm())
+            {
+                FatalIOErrorInFunction(*vd)
+                    << "velocity " << U << " of wall patch " << name
+                    << " has a component " << u.dot(pl.normal) << " m/s"
+                    << " along the plane's normal: a sliding wall moves in"
+                    << " its plane (plates that close: the moving"
+                    << " sub-dictionary)" << exit(FatalIOError);
+            }
+            pl.velocity = u;
+            ++n;
+        }
+        if (n == 0)
+        {
+            FatalIOErrorInFunction(*vd)
+                << "velocity of " << name << ": no wall plane of that patch"
+                << " (the planes' patches: " << planePatch_.size()
+                << " planes, see the log)" << exit(FatalIOError);
+        }
+        Info<< "    wallPlanes: patch " << name << " slides at " << U
+            << " m/s" << endl;
+    }
+}
+
+
 void Foam::wallModels::wallPlanes::moveTo(const scalar t)
 {
     for (size_t k = 0; k < moving_.size(); ++k)
@@ -217,6 +262,7 @@ Foam::wallModels::wallPlanes::wallPlanes(const dictionary& dict, const polyMesh&
         addPatchPlanes(mesh, pbm[patchi], tol);
     }
     readMoving(mesh, tol);
+    readVelocity();
     if (planes_.size() > 64)
     {
         WarningInFunction

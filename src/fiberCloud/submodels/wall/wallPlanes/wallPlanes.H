@@ -32,6 +32,13 @@ Description
     cross: the run stops when a moving plane passes the centre of the
     mesh's bounding box.
 
+    Sliding planes (the walls of a Couette cell, tutorials/shearCell): the
+    velocity sub-dictionary gives a patch's wall velocity, in its own
+    plane, which the wall friction and the implicit contact response use
+    (the slip is the segment's velocity relative to the wall's). A
+    component along the normal stops with a FatalIOError (plates that
+    move along their normal are the moving sub-dictionary's).
+
 Usage
     \verbatim
     wall
@@ -47,6 +54,11 @@ Usage
             //     closingSpeed 0.01;       // [m/s] gap closing speed
             //     startTime    0;          // [s]
             // }
+            // velocity                    // optional: sliding walls
+            // {
+            //     top      ( 0.0019 0 0); // [m/s], in the plane
+            //     bottom   (-0.0019 0 0);
+            // }
         }
     }
     \endverbatim
@@ -56,6 +68,7 @@ Usage
         patches   | patch names, groups or regular expressions, each matching a patch | no | all wall patches
         planarTol | plane offset tolerance, relative to the mesh, >= 0 | no | 1e-8
         moving    | sub-dictionary: closing plates       | no | none
+        velocity  | sub-dictionary: patch name, its wall velocity [m/s] | no | at rest
     \endtable
 
     \table
@@ -95,6 +108,9 @@ class wallPlanes
         //- One plane per planar wall patch
         std::vector<fiberCore::WallPlane> planes_;
 
+        //- The patch of each plane
+        std::vector<word> planePatch_;
+
         //- Moving planes: their indices in planes_, initial points
         std::vector<label> moving_;
         std::vector<fiberCore::Vector3> point0_;
@@ -120,6 +136,9 @@ class wallPlanes
 
         //- Read the moving sub-dictionary and mark the moving planes
         void readMoving(const polyMesh& mesh, const scalar tol);
+
+        //- Read the velocity sub-dictionary (sliding walls)
+        void readVelocity();
 
 
 public:
