@@ -318,7 +318,13 @@ void FiberStepper::move(FiberSet& fibers, int f, double dt)
     fibers.x[h0] += dt*fibers.v[k0];
     for (int i = 0; i < N; ++i)
     {
-        fibers.p[k0 + i] = rotate(fibers.p[k0 + i], dt*fibers.w[k0 + i]);
+        // Renormalised: Rodrigues keeps |p| only to round-off per step, and
+        // that drifts (|p|^2 - 1 = 1e-12 after 4e3 steps, measured), which
+        // stretches the fiber and makes a restart (that reads directions
+        // as unit vectors) differ from the uninterrupted run
+        Vector3& p = fibers.p[k0 + i];
+        p = rotate(p, dt*fibers.w[k0 + i]);
+        p /= p.norm();
     }
     fibers.rebuildHinges(f);
 }

@@ -6,6 +6,7 @@
 #include "neighbour/VerletList.H"
 #include "geometry/ClosestPoints.H"
 
+#include <algorithm>
 #include <stdexcept>
 
 fiberCore::VerletList::VerletList
@@ -52,6 +53,18 @@ bool fiberCore::VerletList::update
     }
 
     cells_.findPairs(segments, ids, pairs_);
+    // In index order, not the cells' order: the contact loads are summed
+    // in list order, and a list built at another moment (a restart builds
+    // its own) must sum the same pairs in the same order, to the bit
+    std::sort
+    (
+        pairs_.begin(),
+        pairs_.end(),
+        [](const NeighbourPair& a, const NeighbourPair& b)
+        {
+            return a.i < b.i || (a.i == b.i && a.j < b.j);
+        }
+    );
     ref0_.resize(N);
     ref1_.resize(N);
     for (std::size_t k = 0; k < N; ++k)

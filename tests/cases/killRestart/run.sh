@@ -129,6 +129,23 @@ do
     echo "$c: $n files at time 1 identical byte for byte"
 done
 
+# A restart from a write the uninterrupted run did not make (deterministic,
+# where the signals' stop times are random): 0 -> 0.44 written only at 0.44,
+# then 0.44 -> 1 as the full run. A write and a restart must both leave the
+# state as the step left it (no renormalised direction, no other
+# neighbour-list order): found failing at 0.438-0.5 with 9 files differing
+cp -r "$runDir/fresh" "$runDir/offWrite"
+cd "$runDir/offWrite" || fail "no offWrite"
+foamDictionary -entry writeInterval -set 44000 system/controlDict >/dev/null && foamDictionary -entry endTime -set 0.44 system/controlDict >/dev/null || fail "foamDictionary"
+runStep -s 1 fiberFoam
+[ -f 0.44/uniform/lagrangian/fiberCloud/fiberCloudComplete ] || fail "offWrite: no complete time 0.44"
+foamDictionary -entry writeInterval -set 10000 system/controlDict >/dev/null && foamDictionary -entry endTime -set 1 system/controlDict >/dev/null && foamDictionary -entry startFrom -set latestTime system/controlDict >/dev/null || fail "foamDictionary"
+runStep fiberFoam
+read -r n d < <(compareAt1 offWrite)
+[ "$d" -eq 0 ] || fail "offWrite: $d of $n files at time 1 differ from the uninterrupted run (restart from 0.44)"
+[ "$n" -ge 15 ] || fail "offWrite: only $n files compared"
+echo "offWrite: restart from 0.44: $n files at time 1 identical byte for byte"
+
 # A write killed midway: the marker is missing (the positions truncated)
 expectStop()
 {
