@@ -39,7 +39,6 @@ def main():
     a = ap.parse_args()
     P = setup.PRESETS[a.preset]
     settings = a.settings.split()
-    nBundles = {}
 
     # Orientation per coverage
     fig, axs = plt.subplots(1, 4, figsize=(14, 3.4), sharey=True)
@@ -80,27 +79,46 @@ def main():
     edges = np.linspace(-1.25*X, 1.25*X, 26)
     xc = 0.5*(edges[1:] + edges[:-1])
     fig, ax = plt.subplots(figsize=(6, 4))
-    prof, sep = {}, []
+    prof, sep, bundles = {}, [], {}
     for s in settings:
         case = f"mold-{s}"
         c = smc.readCloud(case, smc.timeName(case, t))
         c0 = smc.readCloud(case, smc.timeName(case, 0))
-        # Bundles (the tracer's particles are its bundles' segments)
-        nBundles[s] = (len(c0["fiberId"])/P["nSeg"] if s == "tracer"
-                       else len(np.unique(c0["fiberId"])))
         prof[s] = smc.volumeProfile(c, t, edges, 2*P["b"])
         ax.plot(xc, prof[s], "o-", ms=3, label=LABELS[s])
-        E = smc.edgeFraction(c, EDGE*X)
+        bundles[s] = smc.perBundle(c, EDGE*X, P["nSeg"], s == "tracer")
+        V, e, _ = bundles[s]
+        E = float((V*e).sum()/V.sum())
         E0 = smc.edgeFraction(c0, EDGE*P["a"])
-        sep.append(dict(setting=s, E=E, E0=E0))
-    nb = max(nBundles.values())
-    for r in sep:
-        r["N"] = nb
-        r["sigma"] = math.sqrt(r["E"]*(1 - r["E"])/nb)
-    for i in range(len(sep) - 1):
-        a_, b_ = sep[i], sep[i + 1]
-        a_["z_next"] = (a_["E"] - b_["E"])/math.hypot(a_["sigma"], b_["sigma"])
-    sep[-1]["z_next"] = float("nan")
+        # Binomial counting error of E itself (N bundles, the unit)
+        sigma = math.sqrt(E*(1 - E)/len(V))
+        sep.append(dict(setting=s, E=E, sigma=sigma, N=len(V), E0=E0))
+    ref = bundles.get("tracer")
+    for i, r in enumerate(sep):
+        V, e, x = bundles[r["setting"]]
+        if ref is not None and len(ref[0]) == len(V):
+            # depletion against particle tracing, and the radial lag of
+            # the bundle centres behind the matrix (the tracer's centres)
+            r["D"] = 1 - r["E"]/sep[0]["E"] if settings[0] == "tracer" else float("nan")
+            r["lag"], r["lag_sigma"] = smc.pairedDifference(
+                V, np.abs(ref[2]), np.abs(x))
+        else:
+            r["D"] = r["lag"] = r["lag_sigma"] = float("nan")
+        r["dE_next"] = r["sigma_next"] = r["z_next"] = float("nan")
+        if i + 1 < len(sep):
+            Vb, eb, _ = bundles[sep[i + 1]["setting"]]
+            if len(Vb) == len(V):
+                # the step to the next setting, bundle by bundle (paired)
+                m, sd = smc.pairedDifference(V, e, eb)
+                r["dE_next"], r["sigma_next"] = m, sd
+                r["z_next"] = (m/sd if sd > 0 else
+                               (0.0 if m == 0 else math.copysign(math.inf, m)))
+                # the same for the bundle centres: how much further the
+                # next setting holds them back (> 0: more lag)
+                r["dLag_next"], r["sigmaLag_next"] = smc.pairedDifference(
+                    V, np.abs(x), np.abs(bundles[sep[i + 1]["setting"]][2]))
+        r.setdefault("dLag_next", float("nan"))
+        r.setdefault("sigmaLag_next", float("nan"))
     ax.set_xlabel("x [m]")
     ax.set_ylabel("bundle volume fraction [-]")
     ax.set_title("33 % mold coverage")
@@ -113,16 +131,22 @@ def main():
         for k in range(len(xc)):
             w.writerow([xc[k]] + [prof[s][k] for s in settings])
     with open("separation.csv", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=["setting", "E", "sigma", "N", "E0",
-                                          "z_next"])
+        w = csv.DictWriter(f, fieldnames=["setting", "E", "sigma", "N", "E0", "D",
+                                          "dE_next", "sigma_next", "z_next",
+                                          "lag", "lag_sigma", "dLag_next",
+                                          "sigmaLag_next"])
         w.writeheader()
         w.writerows(sep)
 
-    print(f"edge depletion at 33 % coverage: share of bundle volume beyond"
-          f" |x| > {EDGE} X = {EDGE*X:.4g} m (N = {nb} bundles)")
+    print(f"edge share at 33 % coverage: E = share of the bundle volume beyond"
+          f" |x| > {EDGE} X = {EDGE*X:.4g} m (N = {sep[0]['N']} bundles); steps"
+          " to the next setting paired bundle by bundle")
     for r in sep:
         print(f"  {r['setting']:10s} E = {r['E']:.4f} +- {r['sigma']:.4f}"
-              f" (start {r['E0']:.4f}), z to next {r['z_next']:.2f}")
+              f" (start {r['E0']:.4f}), depletion D = {r['D']:.3f}, centre lag"
+              f" {r['lag']:.3e} +- {r['lag_sigma']:.1e} m; to next: dE"
+              f" {r['dE_next']:.5f} +- {r['sigma_next']:.5f} (z {r['z_next']:.2f}),"
+              f" dLag {r['dLag_next']:.3e} +- {r['sigmaLag_next']:.1e} m")
     ax_ = {cov: [r for r in rows if r["coverage"] == cov] for _, cov in smc.COVERAGES}
     for s in settings:
         print(f"  A_xx {s:10s} " + " ".join(

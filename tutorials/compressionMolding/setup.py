@@ -48,6 +48,14 @@ PRESETS = {
     # 5,099 bundles (81,584 segments) as in the dissertation, at 25 %:
     # 2 a 2 b h0 0.25 = 5,099 x 4.909e-9 m^3
     "full":    dict(a=65e-3, b=40.65e-3, f0=0.025, fPre=0.25, nSeg=NSEG, dt=DT, speedPre=0.05),
+    # Near the dissertation's densities on the small charge: 580 bundles of
+    # 4 segments, 2.5 % -> 20 % by pre-compression (a factor 8 in z; 4.2:
+    # 2.5 % -> 25 %, which jams these stiff 4-segment bundles: the guard's
+    # overlap bound stops it at a gap of 10.3 mm), the pre-compression
+    # faster (eq. 39 is a computational tool, not the process) with the
+    # implicit contact treatment
+    "dense":   dict(a=25e-3, b=15e-3, f0=0.025, fPre=0.20, nSeg=4, dt=DT, speedPre=0.25,
+                    treatmentPre="implicit"),
 }
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
@@ -101,7 +109,7 @@ timeFormat general; timePrecision 8; runTimeModifiable false;
 """)
 
 
-def cloudProperties(case, setting, flow, speed, rateRef, nSeg):
+def cloudProperties(case, setting, flow, speed, rateRef, nSeg, treatment=TREATMENT):
     hydro = "passiveTracer" if setting == "tracer" else "beadChain"
     bending = ("none" if setting == "tracer" else
                "linearHinge; linearHingeCoeffs { implicit true; }")
@@ -121,7 +129,7 @@ logInterval 500;
 """
     if contact:
         body += f"""
-contact {{ model excludedVolume; excludedVolumeCoeffs {{ shearRateRef {rateRef}; Bev {BEV}; treatment {TREATMENT}; Aev {ETA*rateRef*(L/nSeg)**2!r}; }} }}
+contact {{ model excludedVolume; excludedVolumeCoeffs {{ shearRateRef {rateRef}; Bev {BEV}; treatment {treatment}; Aev {ETA*rateRef*(L/nSeg)**2!r}; }} }}
 """
         body += (
             "friction { model coulomb; coulombCoeffs { mu 0.5; } }\n"
@@ -192,7 +200,8 @@ csvCoeffs {{ file "<constant>/fibers.csv"; diameter {D}; }}
     if a.stage == "pre":
         flow = (f"flow squeeze; precompress true; h0 {hPre}; "
                 f"closingSpeed {P['speedPre']}; startTime 0;")
-        cloudProperties(case, "pre", flow, P["speedPre"], P["speedPre"]/H0, P["nSeg"])
+        cloudProperties(case, "pre", flow, P["speedPre"], P["speedPre"]/H0, P["nSeg"],
+                        P.get("treatmentPre", TREATMENT))
         controlDict(case, 0, tPre, P["dt"], 1)
     else:
         flow = f"flow squeeze; h0 {H0}; closingSpeed {SPEED}; startTime 0;"

@@ -93,6 +93,37 @@ def edgeFraction(cloud, xEdge):
     return vol[np.abs(cloud["mid"][:, 0]) > xEdge].sum()/vol.sum()
 
 
+def perBundle(cloud, xEdge, nSeg, tracer=False):
+    """Per bundle, in the order of the bundle ids: its volume, the share of
+    its volume (segment midpoints) beyond |x| > xEdge, and the x of its
+    centre (volume-weighted mean of the midpoints). The tracer's particles
+    are its bundles' segments (writeCsv --split numbers them bundle by
+    bundle, nSeg each), so particle n belongs to bundle n // nSeg."""
+    ids = cloud["fiberId"].astype(int)
+    b = ids//nSeg if tracer else ids
+    vol = math.pi/4*cloud["diameter"]**2*cloud["length"]
+    n = b.max() + 1
+    V = np.bincount(b, vol, n)
+    out = np.bincount(b, vol*(np.abs(cloud["mid"][:, 0]) > xEdge), n)
+    xc = np.bincount(b, vol*cloud["mid"][:, 0], n)
+    keep = V > 0
+    return V[keep], out[keep]/V[keep], xc[keep]/V[keep]
+
+
+def pairedDifference(w, a, b):
+    """The weighted mean of a - b over the same bundles (weights w) and its
+    standard error from the sampling of the N bundles: the settings start
+    from the same state, so the difference is estimated bundle by bundle
+    (a paired estimate), sigma^2 = N/(N - 1) sum w_i^2 (d_i - mean)^2 with
+    w normalised to sum 1."""
+    w = w/w.sum()
+    d = a - b
+    m = float((w*d).sum())
+    N = len(d)
+    s = math.sqrt(N/(N - 1)*float((w**2*(d - m)**2).sum()))
+    return m, s
+
+
 def psi(cloud, nBins=18):
     """psi(phi) of the in-plane angle from x, phi in [-pi/2, pi/2),
     length weighted, normalised to integrate to 1"""

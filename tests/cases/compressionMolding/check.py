@@ -18,14 +18,24 @@ dt 5e-5 s).
    33 %) by more than 2 sigma_A, sigma_A = std(p_x^2)/sqrt(N), N the
    number of bundles.
 4. Fiber-matrix separation (plotSmc.py, separation.csv): E, the share of
-   the bundle volume beyond |x| > 0.75 X(t) (X = a h0/h), has the
-   binomial counting error sigma = sqrt(E (1 - E)/N). Asserted: particle
-   tracing keeps E at its start value (item 1 implies it) and the fibers
-   lose edge volume against it, E_noContact < E_tracer; and no step of the
+   the bundle volume beyond |x| > 0.75 X(t) (X = a h0/h). The four
+   settings start from the same bundles, so a step between two settings
+   is estimated bundle by bundle: dE = sum_i w_i (e_i^A - e_i^B), e_i the
+   share of bundle i beyond the line, w_i its volume share, with the
+   standard error of the sampling of the N bundles,
+   sigma^2 = N/(N - 1) sum w_i^2 (d_i - dE)^2 (smc.pairedDifference;
+   bundles taken as independent: contacts correlate neighbours, so this
+   is the margin for the given start, not for a re-seeded charge).
+   Asserted: particle tracing keeps E at its start value (item 1 implies
+   it); the bundle centres of noContact follow the matrix (in a linear
+   flow the mean of u over a straight fiber is u at its centre: to
+   1e-6 a); the fibers lose edge volume against particle tracing beyond
+   2 sigma (z > 2); friction holds the bundle centres back against
+   contacts alone beyond 2 sigma of the paired centre lag; no step of the
    ordering tracer > noContact > contact > friction is reversed beyond
-   2 sigma (z > -2). The ordering beyond 2 sigma at each step (z > 2) is
-   printed, not asserted: at this size it is not reached (README.md of
-   the tutorial, measured).
+   2 sigma (z > -2). The ordering beyond 2 sigma at every step is printed,
+   not asserted: contacts without friction are measured equal to no
+   contacts (README.md of the tutorial: why).
 """
 import math
 import re
@@ -105,17 +115,29 @@ order = ["tracer", "noContact", "contact", "friction"]
 T = rows["tracer"]
 check(abs(T["E"] - T["E0"]) < 1e-9,
       f"tracer keeps its edge share: E {T['E']:.4f} = start {T['E0']:.4f}")
-check(rows["noContact"]["E"] < T["E"],
-      f"separation: E noContact {rows['noContact']['E']:.4f} < E tracer {T['E']:.4f}")
+N = rows["noContact"]
+check(abs(N["lag"]) < 1e-6*P["a"],
+      f"noContact: bundle centres follow the matrix (linear flow): lag"
+      f" {N['lag']:.2e} m (< 1e-6 a)")
 shown = True
 for a_, b_ in zip(order, order[1:]):
-    A_, B_ = rows[a_], rows[b_]
-    z = (A_["E"] - B_["E"])/math.hypot(A_["sigma"], B_["sigma"])
-    check(z > -2, f"{a_} -> {b_}: E {A_['E']:.4f} -> {B_['E']:.4f}, z {z:.2f}"
-          f" (not reversed beyond 2 sigma, sigma ~ {A_['sigma']:.4f})")
+    A_ = rows[a_]
+    z = A_["z_next"]
     shown = shown and z > 2
-print(f"MEASURED  ordering beyond 2 sigma at every step: {'yes' if shown else 'no'}"
-      " (not asserted)")
+    check(z > -2, f"{a_} -> {b_}: E {A_['E']:.4f} -> {rows[b_]['E']:.4f}, dE"
+          f" {A_['dE_next']:.5f} +- {A_['sigma_next']:.5f} (paired), z {z:.2f}"
+          f" (not reversed beyond 2 sigma)")
+    print(f"MEASURED  {a_} -> {b_}: bundle centres held back by a further"
+          f" {A_['dLag_next']:.3e} +- {A_['sigmaLag_next']:.1e} m")
+T_ = rows["tracer"]
+check(T_["z_next"] > 2, f"separation: the fibers lose edge volume against particle"
+      f" tracing beyond 2 sigma: z {T_['z_next']:.2f} (paired)")
+C_ = rows["contact"]
+zl = C_["dLag_next"]/C_["sigmaLag_next"]
+check(zl > 2, f"friction holds the bundle centres back against contacts alone:"
+      f" {C_['dLag_next']:.3e} +- {C_['sigmaLag_next']:.1e} m, z {zl:.2f} (> 2)")
+print(f"MEASURED  ordering tracer > noContact > contact > friction in E beyond"
+      f" 2 sigma at every step: {'yes' if shown else 'no'} (not asserted)")
 
 if failures:
     sys.exit(f"{len(failures)} check(s) failed")
