@@ -5,15 +5,21 @@
                          setting, with the affine image of the seeded
                          state (setting "affine": infinitely thin fibers
                          that turn with the matrix) and A_xx
+  volumeFraction.png/.csv    bundle volume fraction against x per coverage
   volumeFraction33.png/.csv  bundle volume fraction against x at 33 %
   separation.csv         edge depletion per setting: E, the share of the
                          bundle volume beyond |x| > 0.75 X(t) (X = a h0/h,
                          the tracer charge's half-length), its counting
-                         error sigma = sqrt(E (1 - E)/N), N the number of
-                         bundles (the segments of a bundle move together,
-                         so the bundle is the counting unit), and the
-                         z-scores of the ordering tracer > noContact >
-                         contact > friction: (E_i - E_j)/sqrt(s_i^2 + s_j^2)
+                         error sigma = sqrt(E (1 - E)/N) (N bundles, the
+                         counting unit: a bundle's segments move
+                         together), the depletion D = 1 - E/E_tracer; the
+                         step to the next setting of the ordering
+                         tracer > noContact > contact > friction, paired
+                         bundle by bundle (the settings start from the
+                         same bundles: smc.pairedDifference), dE_next,
+                         sigma_next, z_next; the radial lag of the bundle
+                         centres behind the matrix (the tracer's centres),
+                         lag, and its step to the next setting, dLag_next
 """
 import argparse
 import csv
@@ -30,6 +36,37 @@ import smc  # noqa: E402
 EDGE = 0.75
 LABELS = {"tracer": "particle tracing", "noContact": "no contacts",
           "contact": "contacts, no friction", "friction": "contacts, mu 0.5"}
+
+
+def volumeFractionPerCoverage(P, settings):
+    """volumeFraction.png/.csv: the bundle volume fraction against x at
+    each coverage (the dissertation's Fig. 32 shows it at the start and at
+    the end), bins of a fixed width: the charge's half-length X(t) = a h0/h
+    over 10"""
+    fig, axs = plt.subplots(1, 4, figsize=(14, 3.4), sharey=True)
+    rows = []
+    for k, (t, cov) in enumerate(smc.COVERAGES):
+        X = P["a"]*smc.H0/smc.gap(t)
+        edges = np.linspace(-1.3*X, 1.3*X, 27)
+        xc = 0.5*(edges[1:] + edges[:-1])
+        for s in settings:
+            case = f"mold-{s}"
+            c = smc.readCloud(case, smc.timeName(case, t))
+            phi = smc.volumeProfile(c, t, edges, 2*P["b"])
+            axs[k].plot(xc, phi, "o-", ms=3, label=LABELS[s])
+            rows += [dict(setting=s, coverage=cov, x=x, volumeFraction=v)
+                     for x, v in zip(xc, phi)]
+        axs[k].set_title(f"mold coverage {cov} %")
+        axs[k].set_xlabel("x [m]")
+    axs[0].set_ylabel("bundle volume fraction [-]")
+    axs[-1].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig("volumeFraction.png", dpi=120)
+    plt.close(fig)
+    with open("volumeFraction.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
 
 
 def main():
@@ -72,6 +109,8 @@ def main():
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
+
+    volumeFractionPerCoverage(P, settings)
 
     # Volume fraction against x and edge depletion at 33 %
     t = smc.COVERAGES[-1][0]
@@ -152,7 +191,8 @@ def main():
         print(f"  A_xx {s:10s} " + " ".join(
             f"{cov}%: {[r['Axx'] for r in ax_[cov] if r['setting'] == s][0]:.3f}"
             for _, cov in smc.COVERAGES))
-    print("written: orientation.png/.csv volumeFraction33.png/.csv separation.csv")
+    print("written: orientation.png/.csv volumeFraction.png/.csv"
+          " volumeFraction33.png/.csv separation.csv")
 
 
 if __name__ == "__main__":

@@ -50,12 +50,10 @@ PRESETS = {
     "full":    dict(a=65e-3, b=40.65e-3, f0=0.025, fPre=0.25, nSeg=NSEG, dt=DT, speedPre=0.05),
     # Near the dissertation's densities on the small charge: 580 bundles of
     # 4 segments, 2.5 % -> 20 % by pre-compression (a factor 8 in z; 4.2:
-    # 2.5 % -> 25 %, which jams these stiff 4-segment bundles: the guard's
-    # overlap bound stops it at a gap of 10.3 mm), the pre-compression
-    # faster (eq. 39 is a computational tool, not the process) with the
-    # implicit contact treatment
-    "dense":   dict(a=25e-3, b=15e-3, f0=0.025, fPre=0.20, nSeg=4, dt=DT, speedPre=0.25,
-                    treatmentPre="implicit"),
+    # 2.5 % -> 25 %). Measured: the implicit treatment at 5 times this
+    # pre-compression speed stops on the guard's overlap bound (a single
+    # pair load of 400 N) at 15.6 % (and, aiming at 25 %, at 24 %)
+    "dense":   dict(a=25e-3, b=15e-3, f0=0.025, fPre=0.20, nSeg=4, dt=DT, speedPre=0.05),
 }
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
