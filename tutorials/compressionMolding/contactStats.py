@@ -12,7 +12,9 @@ W_x = sum (xc_B - xc_A) F_x, W_z likewise (xc the bundle centres, F the
 normal force on B): W_x > 0 pushes the bundle centres apart along the
 flow (the cloud spreads more, the edges fill), W_x < 0 holds them back.
 Friction loads are not in the state (they need the slip history) and are
-not included; the wall contacts neither.
+not in W_x; WxFriction = -mu sum F |xc_B - xc_A| estimates their virial
+for full sliding along x (the slip between crossing bundles is about
+hdot/h (x_A - x_B) e_x). The wall contacts are not included.
 """
 import csv
 import math
@@ -23,6 +25,8 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 import smc
+
+MU = 0.5    # the friction setting's Coulomb coefficient
 
 
 def lawOf(case):
@@ -84,7 +88,8 @@ def stats(cloud, Aev, Bev, hc):
                 minGap_a=float(h.min()) if len(h) else float("nan"),
                 nx=float((F*np.abs(n[:, 0])).sum()/Fs),
                 nz=float((F*np.abs(n[:, 2])).sum()/Fs),
-                Wx=float((dx[:, 0]*fb[:, 0]).sum()), Wz=float((dx[:, 2]*fb[:, 2]).sum()))
+                Wx=float((dx[:, 0]*fb[:, 0]).sum()), Wz=float((dx[:, 2]*fb[:, 2]).sum()),
+                WxFriction=float(-MU*(F*np.abs(dx[:, 0])).sum()))
 
 
 def main():
@@ -103,7 +108,7 @@ def main():
               f" {r['fiberPairs']:6d} fiber pairs, load max {r['maxLoad_Aev']:.3g} sum"
               f" {r['sumLoad_Aev']:.4g} Aev, min gap {r['minGap_a']:.3f} a,"
               f" <|n_x|> {r['nx']:.3f} <|n_z|> {r['nz']:.3f}, W_x {r['Wx']:.3e}"
-              f" W_z {r['Wz']:.3e} N m")
+              f" W_z {r['Wz']:.3e} N m, friction estimate {r['WxFriction']:.3e} N m")
 
 
 if __name__ == "__main__":

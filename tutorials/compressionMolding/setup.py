@@ -48,12 +48,15 @@ PRESETS = {
     # 5,099 bundles (81,584 segments) as in the dissertation, at 25 %:
     # 2 a 2 b h0 0.25 = 5,099 x 4.909e-9 m^3
     "full":    dict(a=65e-3, b=40.65e-3, f0=0.025, fPre=0.25, nSeg=NSEG, dt=DT, speedPre=0.05),
-    # Near the dissertation's densities on the small charge: 580 bundles of
-    # 4 segments, 2.5 % -> 20 % by pre-compression (a factor 8 in z; 4.2:
-    # 2.5 % -> 25 %). Measured: the implicit treatment at 5 times this
-    # pre-compression speed stops on the guard's overlap bound (a single
-    # pair load of 400 N) at 15.6 % (and, aiming at 25 %, at 24 %)
-    "dense":   dict(a=25e-3, b=15e-3, f0=0.025, fPre=0.20, nSeg=4, dt=DT, speedPre=0.05),
+    # Denser, after a real pre-compression, on the small charge: 406
+    # bundles of 4 segments, 2.5 % -> 14 % (a factor 5.6 in z; 4.2:
+    # 2.5 % -> 25 %), implicit contacts at 1e-4 s in both stages (the
+    # dissertation's step). Measured: these stiff 4-segment bundles jam
+    # beyond about 14 %: the pre-compression to 20 % stops on the guard at
+    # 14.3 % (explicit, 5e-5 s: a segment's speed) and at 15.6 % (implicit
+    # at 0.25 m/s: a pair load of 400 N beyond the overlap bound)
+    "dense":   dict(a=25e-3, b=15e-3, f0=0.025, fPre=0.14, nSeg=4, dt=1e-4, speedPre=0.05,
+                    treatment="implicit"),
 }
 
 HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
@@ -199,12 +202,13 @@ csvCoeffs {{ file "<constant>/fibers.csv"; diameter {D}; }}
         flow = (f"flow squeeze; precompress true; h0 {hPre}; "
                 f"closingSpeed {P['speedPre']}; startTime 0;")
         cloudProperties(case, "pre", flow, P["speedPre"], P["speedPre"]/H0, P["nSeg"],
-                        P.get("treatmentPre", TREATMENT))
+                        P.get("treatment", TREATMENT))
         controlDict(case, 0, tPre, P["dt"], 1)
     else:
         flow = f"flow squeeze; h0 {H0}; closingSpeed {SPEED}; startTime 0;"
         # shearRateRef: the largest squeeze rate, |hdot|/h at 33 % (3.1 1/s)
-        cloudProperties(case, a.setting, flow, SPEED, round(SPEED/(H0/3), 2), P["nSeg"])
+        cloudProperties(case, a.setting, flow, SPEED, round(SPEED/(H0/3), 2), P["nSeg"],
+                        P.get("treatment", TREATMENT))
         controlDict(case, 0, T_END, P["dt"], 4)
 
 
