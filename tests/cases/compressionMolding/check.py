@@ -24,8 +24,8 @@ dt 5e-5 s).
    share of bundle i beyond the line, w_i its volume share, with the
    standard error of the sampling of the N bundles,
    sigma^2 = N/(N - 1) sum w_i^2 (d_i - dE)^2 (smc.pairedDifference;
-   bundles taken as independent: contacts correlate neighbours, so this
-   is the margin for the given start, not for a re-seeded charge).
+   bundles taken as independent; the spread of the steps over fiberSeed
+   seeds 1, 2, 3 equals it: tutorial README.md).
    Asserted: particle tracing keeps E at its start value (item 1 implies
    it); the bundle centres of noContact follow the matrix (in a linear
    flow the mean of u over a straight fiber is u at its centre: to
