@@ -6,7 +6,8 @@ tests/cases/shearCell). Per case (named by its fraction):
   psi.csv           psi(phi), 10-degree bins over (-90, 90], averaged over
                     the window, for the fibers and for the exact Jeffery
                     orbits of the same initial orientations (same times)
-  contacts.csv      strain, segment pairs in contact, wall contacts (log)
+  contacts.csv      strain, segment pairs in the cut-off, fiber pairs, wall
+                    contacts (log)
   approach.csv      strain, the closest surface gap between two fibers and
                     between a fiber and a wall, over the radius a
   checks.csv        per written time: segments, total length, hinges
@@ -119,13 +120,23 @@ def iqrWidths(phiS, phiJ, nBoot=2000, seed=1):
 
 
 def logContacts(case):
+    """(strain, segment pairs in the cut-off, fiber pairs, wall contacts)
+    from the progress lines; fiber pairs -1 where the log predates them"""
     rows = []
     pat = re.compile(r"time ([-+0-9.eE]+), fibers \d+, segments \d+, "
-                     r"contacts (\d+) \(\+ (\d+) wall\)")
+                     r"contacts (\d+) (?:\(segment pairs in the cut-off, "
+                     r"(\d+) fiber pairs\) )?\(\+ (\d+) wall\)")
+    nLines = 0
     for line in open(f"{case}/log.fiberFoam"):
+        nLines += ", contacts " in line
         m = pat.search(line)
         if m:
-            rows.append((GDOT*float(m.group(1)), int(m.group(2)), int(m.group(3))))
+            rows.append((GDOT*float(m.group(1)), int(m.group(2)),
+                         int(m.group(3) or -1), int(m.group(4))))
+    if nLines and not rows:
+        # (an empty contacts.csv would plot nothing, silently)
+        sys.exit(f"shearCellPost: {case}/log.fiberFoam has {nLines} progress"
+                 " lines with contacts, none in the expected format")
     return rows
 
 
@@ -256,8 +267,9 @@ def analyse(case, window, modelArg):
     iqrS, iqrJ, se = iqrWidths(phiS, phiJ)
     AJ = np.einsum("tfi,tfj->tij", ej, ej)/ej.shape[1]
     contacts = logContacts(case)
-    np.savetxt(f"{case}/contacts.csv", np.array(contacts).reshape(-1, 3),
-               delimiter=",", header="strain,segmentPairsInContact,wallContacts",
+    np.savetxt(f"{case}/contacts.csv", np.array(contacts).reshape(-1, 4),
+               delimiter=",",
+               header="strain,segmentPairsInCutoff,fiberPairs,wallContacts",
                comments="")
     checks = cloudChecks(case, lo, hi, a)
     np.savetxt(f"{case}/checks.csv", np.array(checks), delimiter=",",
@@ -317,12 +329,14 @@ def plots(results):
         name = os.path.basename(os.path.normpath(r["case"]))
         C = np.loadtxt(f"{r['case']}/contacts.csv", delimiter=",", skiprows=1, ndmin=2)
         if C.size:
-            ax[0].plot(C[:, 0], C[:, 1], label=name)
+            ax[0].plot(C[:, 0], C[:, 1], label=name + " segment pairs")
+            if (C[:, 2] >= 0).all():
+                ax[0].plot(C[:, 0], C[:, 2], ":", label=name + " fiber pairs")
         K = np.loadtxt(f"{r['case']}/checks.csv", delimiter=",", skiprows=1, ndmin=2)
         ax[1].plot(K[:, 0], K[:, 5], label=name + " fiber-fiber")
         ax[1].plot(K[:, 0], K[:, 6], "--", label=name + " wall")
     ax[0].set_xlabel("strain")
-    ax[0].set_ylabel("segment pairs in contact")
+    ax[0].set_ylabel("pairs in the contact cut-off")
     ax[1].set_xlabel("strain")
     ax[1].set_ylabel("closest surface gap / a")
     ax[0].legend()
