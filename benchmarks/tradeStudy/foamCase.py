@@ -54,14 +54,24 @@ def boxMesh(case, lo, hi, cells, empty=False):
         f.write("boundary\n(\n" + patches + ");\nmergePatchPairs ();\n")
 
 
-def controlDict(case, deltaT, endTime):
+def controlDict(case, deltaT, endTime, adaptive=None):
+    """Fixed deltaT, written at the end; or, with adaptive = {'maxDeltaT':
+    s}, fiberFoam's adjustTimeStep from deltaT on, written at the end
+    (adjustableRunTime: the last step lands on endTime). An adaptive run
+    records its orientations every step and the scenes interpolate them to
+    the reference's record times (atTimes), so that it writes no more than
+    a fixed run does"""
+    if adaptive:
+        write = (f"writeControl adjustableRunTime; writeInterval {endTime!r};\n"
+                 f"adjustTimeStep yes; maxDeltaT {adaptive['maxDeltaT']!r};\n")
+    else:
+        write = f"writeControl timeStep; writeInterval {max(1, round(endTime/deltaT))};\n"
     with open(f"{case}/system/controlDict", "w") as f:
         f.write(header("dictionary", "system", "controlDict"))
         f.write(f"""
 application fiberFoam; startFrom startTime; startTime 0; stopAt endTime;
 endTime {endTime!r}; deltaT {deltaT!r};
-writeControl timeStep; writeInterval {max(1, round(endTime/deltaT))};
-purgeWrite 0; writeFormat ascii; writePrecision 17; writeCompression off;
+{write}purgeWrite 0; writeFormat ascii; writePrecision 17; writeCompression off;
 timeFormat general; timePrecision 12; runTimeModifiable false;
 """)
 
@@ -134,8 +144,9 @@ class Run:
     """One fiber run: write(case) fills the case, then run() meshes, seeds
     and steps it, measuring the loop CPU against a one-step run"""
 
-    def __init__(self, case, deltaT, endTime, write):
+    def __init__(self, case, deltaT, endTime, write, adaptive=None):
         self.case, self.deltaT, self.endTime, self.write = case, deltaT, endTime, write
+        self.adaptive = adaptive
 
     def _prepare(self, case, endTime):
         shutil.rmtree(case, ignore_errors=True)
@@ -145,7 +156,8 @@ class Run:
             f.write(FV_SCHEMES)
         with open(f"{case}/system/fvSolution", "w") as f:
             f.write(FV_SOLUTION)
-        controlDict(case, self.deltaT, endTime)
+        controlDict(case, self.deltaT, endTime,
+                    self.adaptive if endTime > self.deltaT else None)
         for app in ("blockMesh", "fiberSeed"):
             rc, _ = cpuRun([app], case, f"log.{app}")
             if rc != 0:
@@ -160,8 +172,60 @@ class Run:
         self._prepare(self.case, self.endTime)
         rc, cpu = cpuRun(["fiberFoam"], self.case, "log.fiberFoam")
         ok = rc == 0
-        return {"ok": ok, "cpu": max(cpu - cpu0, 0.0),
+        if ok and self.adaptive:
+            # The per-step orientation records an adaptive run needs for the
+            # comparison are not its cost: time the same (deterministic) run
+            # again without them
+            timing = self.case + ".timing"
+            self._prepare(timing, self.endTime)
+            p = f"{timing}/constant/fiberCloudProperties"
+            text = re.sub(r"(?m)^(\s*orientationInterval\s+)\d+;", r"\g<1>0;", open(p).read())
+            open(p, "w").write(text)
+            rc2, cpu2 = cpuRun(["fiberFoam"], timing, "log.fiberFoam")
+            if rc2 == 0 and countSteps(timing) == countSteps(self.case):
+                cpu = cpu2
+            shutil.rmtree(timing, ignore_errors=True)
+        return {"ok": ok, "cpu": max(cpu - cpu0, 0.0), "nSteps": countSteps(self.case),
                 "message": "" if ok else guardMessage(self.case)}
+
+
+def countSteps(case, log="log.fiberFoam"):
+    """The time steps an adaptive fiberFoam run took (its "deltaT = " lines,
+    one per step after the first); None for a fixed step (no such lines)"""
+    try:
+        text = open(f"{case}/{log}").read()
+    except OSError:
+        return None
+    n = len(re.findall(r"^deltaT = ", text, re.M))
+    return n + 1 if n else None
+
+
+def atTimes(t, y, times, tol=1e-9):
+    """y (rows at the times t, increasing) at each of times: the row itself
+    where t holds that time (to tol relative), else the cubic Lagrange
+    interpolant of the 4 nearest rows (error O(h^4): below 1e-8 of y's
+    scale for the per-step records of an adaptive run); None if a time is
+    outside t"""
+    t = np.asarray(t, float)
+    y = np.asarray(y, float)
+    scale = tol*max(abs(t).max(), 1.0)
+    out = []
+    for tj in times:
+        if tj < t[0] - scale or tj > t[-1] + scale:
+            return None
+        k = int(np.argmin(abs(t - tj)))
+        if abs(t[k] - tj) <= scale:
+            out.append(y[k])
+            continue
+        i0 = min(max(int(np.searchsorted(t, tj)) - 2, 0), len(t) - 4)
+        ts = t[i0:i0 + 4]
+        v = np.zeros_like(y[0])
+        for a in range(4):
+            w = np.prod([(tj - ts[b])/(ts[a] - ts[b]) for b in range(4) if b != a])
+            v = v + w*y[i0 + a]
+        out.append(v)
+    return np.array(out)
+
 
 
 def readOrientations(case):

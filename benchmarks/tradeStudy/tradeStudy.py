@@ -26,13 +26,17 @@ import contactScene  # noqa: E402
 import subCycleScene  # noqa: E402
 import relaxScene  # noqa: E402
 import gateScene  # noqa: E402
+import denseScene  # noqa: E402
+import snakeScene  # noqa: E402
 
 SCENES = {s.name: s for s in (shearScenes.Jeffery(), shearScenes.Ensemble(),
                               poiseuilleScene.Poiseuille(), contactScene.Contact(),
-                              subCycleScene.SubCycle(), relaxScene.Relax(), gateScene.Gate())}
+                              subCycleScene.SubCycle(), relaxScene.Relax(), gateScene.Gate(),
+                              denseScene.Dense(), snakeScene.Snake())}
 
 FIELDS = ["scene", "knob", "value", "status", "error", "measure",
-          "cpu_s_per_unit_strain", "segment_steps_per_cpu_s", "segments", "steps", "message"]
+          "cpu_s_per_unit_strain", "segment_steps_per_cpu_s", "segments", "steps", "adaptive",
+          "message"]
 
 
 def convergenceKey(row):
@@ -40,6 +44,8 @@ def convergenceKey(row):
     ("AB2 0.01", or "0.01" for AB2 scenes), interpolation rows ("cellPoint
     N 23": h = 2/N, the channel's half-width 1 m)"""
     v = row["value"].split()
+    if row["knob"] == "deltaT" and v[:2] == ["gdot", "dt"]:
+        return ("AB2", float(v[2]))
     if row["knob"] == "deltaT":
         return (v[0], float(v[1])) if len(v) == 2 else ("AB2", float(v[0]))
     if row["knob"] == "interpolation" and len(v) == 3 and v[1] == "N":
@@ -63,6 +69,31 @@ def observedOrders(rows):
         x = np.log([h for h, _ in pts])
         y = np.log([e for _, e in pts])
         out.append((scene, f"{knob} ({group})", float(np.polyfit(x, y, 1)[0]), len(pts)))
+    return out
+
+
+def adaptiveSavings(rows):
+    """Adaptive time stepping against the best fixed deltaT at equal error
+    (issue 12, section 5): per adaptive row, the CPU and the steps a fixed
+    deltaT of the same scene would need for the same error, interpolated
+    log-log between the scene's fixed-deltaT rows (AB2 where a scene has
+    both integrators); None beyond their range, where no equal error is
+    measured. Steps are exact, CPU times are as noisy as the table's."""
+    out = []
+    for r in rows:
+        if r.get("adaptive") != "yes" or r["status"] != "ok" or not r["error"]:
+            continue
+        fixed = [f for f in rows if f["scene"] == r["scene"] and f["knob"] == "deltaT"
+                 and f["status"] == "ok" and f["error"] and f["error"] > 0
+                 and convergenceKey(f) and convergenceKey(f)[0] == "AB2"]
+        fixed.sort(key=lambda f: f["error"])
+        e = [math.log(f["error"]) for f in fixed]
+        cpu, steps = None, None
+        if len(fixed) >= 2 and e[0] <= math.log(r["error"]) <= e[-1]:
+            x = math.log(r["error"])
+            cpu = math.exp(np.interp(x, e, [math.log(f["cpu_s_per_unit_strain"]) for f in fixed]))
+            steps = math.exp(np.interp(x, e, [math.log(float(f["steps"])) for f in fixed]))
+        out.append((r, cpu, steps))
     return out
 
 
@@ -143,6 +174,21 @@ def writeTables(rows, orders, out, wall):
                     "| scene | path | order | points |\n|---|---|---|---|\n")
             for scene, tag, slope, n in orders:
                 f.write(f"| {scene} | {tag} | {slope:.2f} | {n} |\n")
+        savings = adaptiveSavings(rows)
+        if savings:
+            f.write("\nAdaptive time stepping (adjustTimeStep) against a fixed deltaT at "
+                    "equal error (log-log interpolation between the scene's fixed-deltaT "
+                    "rows; blank: the adaptive error is outside their range):\n\n"
+                    "| scene | adaptive run | error | steps | CPU s / unit strain | "
+                    "fixed deltaT: steps | fixed: CPU s / unit strain | steps saved | "
+                    "CPU saved |\n|---|---|---|---|---|---|---|---|---|\n")
+            for r, cpu, steps in savings:
+                st = float(r["steps"])
+                f.write(f"| {r['scene']} | {r['knob']} {r['value']} | {fmt(r['error'])} | "
+                        f"{st:.0f} | {fmt(r['cpu_s_per_unit_strain'])} | "
+                        f"{fmt(steps, '.0f')} | {fmt(cpu)} | "
+                        f"{fmt(1 - st/steps if steps else None, '.0%')} | "
+                        f"{fmt(1 - r['cpu_s_per_unit_strain']/cpu if cpu else None, '.0%')} |\n")
         stopped = [r for r in rows if r["status"] != "ok"]
         if stopped:
             f.write("\nStopped runs (the guard's message):\n\n")
@@ -193,7 +239,7 @@ def main():
             row = {"scene": name, "knob": knob, "value": value,
                    "status": "ok" if r["ok"] else "stopped", "error": r.get("error"),
                    "measure": r["measure"], "segments": r["segments"], "steps": r["steps"],
-                   "message": r["message"]}
+                   "adaptive": "yes" if r.get("adaptive") else "", "message": r["message"]}
             if r["ok"]:
                 cpu = r["cpu"]
                 row["cpu_s_per_unit_strain"] = cpu/r["strain"]

@@ -1,21 +1,35 @@
-"""Trade-study scene: the gate contraction's sub-models on and off (issue
-12, section 3: what turning one off changes in the result and the cost).
-The tutorial tutorials/gateContraction for ramie in Moplen 3307 (30
-fibers, 12 ms: its default size for one pair), run by its own Allrun with
-one sub-model changed in fibers/constant/fiberCloudProperties: the full
-model (contacts, Coulomb friction mu 0.3, wall patches, implicit bending,
-criticalAngle breakage), friction none, breakage none, and contact none
-(with wall none: walls act through the contact law). No closed form: the
-"error" is the change of the result against the full model, in cuts per
-fiber (the tutorial's summary.csv) and, in the message, the mean length
-after the gate. CPU: fiberFoam's own (its log's ExecutionTime, less
-nothing: the start-up is under 1 % of the 48,000 steps), per ms of flow
-time in the column "per unit strain"."""
+"""Trade-study scene: the gate contraction (tutorials/gateContraction,
+ramie in Moplen 3307, 30 fibers, 12 ms: its default size for one pair).
+The tutorial's Allrun runs once (the flow, the full model at its deltaT
+2.5e-7 s, fiberFitCI, the plots); every other value is a copy of that
+fiber case next to the same flow (the same seeded fibers), with its
+fiberCloudProperties or controlDict changed, run by fiberFoam and
+summarised by the tutorial's plotGate.py:
+
+- subModels (issue 12, section 3: what turning one off changes in the
+  result and the cost): friction none, breakage none, and contact none
+  (with wall none: walls act through the contact law), against the full
+  model;
+- deltaT: 1.25e-7 s (the reference: every knob at its finest; the flow is
+  the tutorial's mesh, cellPoint), 2.5e-7 (the tutorial's), 5e-7, 1e-6;
+- accuracy: the presets, with fiberFoam's adjustTimeStep (the preset's
+  maxStrain, the contact limits, half the guard's explicit limits) from
+  deltaT 2.5e-7 s; their saving against the fixed deltaT at equal error.
+
+No closed form: the "error" is the change of the cuts per fiber (the
+tutorial's summary.csv) against the full model (subModels) or against the
+1.25e-7 s reference (deltaT, accuracy); the message gives the mean length
+past the gate. Cuts are counts (19 in 30 fibers): the error moves in steps
+of 1/30. CPU: fiberFoam's own (its log's ExecutionTime; the start-up is
+under 1 % of the 48,000 steps), per ms of flow time in the column "per unit
+strain"."""
 import csv
 import os
 import re
 import shutil
 import subprocess
+
+import foamCase as fc
 
 TUTORIAL = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
                         "tutorials", "gateContraction")
@@ -30,6 +44,9 @@ VARIANTS = {
                               "friction": "friction        { model none; }",
                               "wall": "wall            { model none; }"},
 }
+DT = 2.5e-7             # the tutorial's deltaT for ramie [s]
+REF_DT = 1.25e-7
+PRESETS = ("fast", "balanced", "accurate")
 
 
 def setModels(props, changes):
@@ -45,42 +62,113 @@ def setModels(props, changes):
     open(props, "w").write(text)
 
 
+def summary(case, log):
+    """cuts per fiber, mean length past the gate [mm], fiberFoam CPU [s],
+    segments of the last log line, steps (adaptive: the deltaT lines)"""
+    if subprocess.call(["/usr/bin/python3", os.path.join(TUTORIAL, "plotGate.py"), "."],
+                       cwd=case, stdout=open(f"{case}/log.plotGate", "w"),
+                       stderr=subprocess.STDOUT) != 0:
+        raise RuntimeError(f"{case}: plotGate.py failed (log.plotGate)")
+    row = next(csv.DictReader(open(f"{case}/summary.csv")))
+    text = open(log).read()
+    cpu = float(re.findall(r"ExecutionTime = ([0-9.eE+-]+) s", text)[-1])
+    segs = re.findall(r"segments (\d+)", text)
+    nAdapt = len(re.findall(r"^deltaT = ", text, re.M))
+    return (float(row["cutsPerFiber"]), float(row["meanL_after_mm"]), cpu,
+            int(segs[-1]) if segs else "", nAdapt + 1 if nAdapt else round(END_MS/1000/DT))
+
+
+def fatal(log):
+    m = re.search(r"FOAM FATAL (?:IO )?ERROR.*?\n\s*\n?(.*?)\n", open(log).read(), re.S)
+    return m.group(1).strip()[:300] if m else "fiberFoam failed"
+
+
 class Gate:
     name = "gate"
 
     def knobs(self, quick):
-        return [("subModels", v, dict(variant=v)) for v in VARIANTS]
+        out = [("subModels", v, dict(variant=v)) for v in VARIANTS]
+        out += [("deltaT", f"{dt:g}", dict(dt=dt)) for dt in
+                ((5e-7,) if quick else (2.5e-7, 5e-7, 1e-6))]
+        out += [("accuracy", p, dict(accuracy=p)) for p in PRESETS]
+        return out
+
+    def base(self, root):
+        """The tutorial's Allrun, once: the flow and the full model"""
+        base = os.path.join(root, "gate-base")
+        if os.path.isfile(f"{base}/summary.csv"):
+            return base
+        shutil.rmtree(base, ignore_errors=True)
+        shutil.copytree(TUTORIAL, base, ignore=shutil.ignore_patterns(
+            "fibers-*", "flow-*", "*.png", "log.*"))
+        with open(f"{base}/log.Allrun", "w") as log:
+            rc = subprocess.call(["./Allrun", "-pairs", PAIR, "-endTime", str(END_MS/1000)],
+                                 cwd=base, stdout=log, stderr=subprocess.STDOUT)
+        if rc != 0 or not os.path.isfile(f"{base}/summary.csv"):
+            raise RuntimeError("gate: the tutorial's Allrun failed "
+                               f"({base}/log.Allrun, {fatal(f'{base}/fibers-{PAIR}/log.fiberFoam')})")
+        return base
+
+    def variant(self, root, name, changes=None, dt=None, accuracy=None):
+        """A copy of the base fiber case next to its flow, changed and run;
+        (cuts, meanL, cpu, segments, steps), or the guard's message"""
+        base = self.base(root)
+        src = f"{base}/fibers-{PAIR}"
+        if not changes and not accuracy and (dt is None or dt == DT):
+            return summary(src, f"{src}/log.fiberFoam")     # the tutorial's own run
+        case = os.path.join(base, f"fibers-{name.replace(' ', '_')}")
+        if os.path.isfile(f"{case}/summary.csv"):
+            return summary(case, f"{case}/log.fiberFoam")
+        shutil.rmtree(case, ignore_errors=True)
+        for d in ("0", "constant", "system"):
+            shutil.copytree(f"{src}/{d}", f"{case}/{d}")
+        props = f"{case}/constant/fiberCloudProperties"
+        if changes:
+            setModels(props, changes)
+        cd = f"{case}/system/controlDict"
+        text = open(cd).read()
+        if dt:
+            text = re.sub(r"(?m)^deltaT\s+[^;]+;", f"deltaT {dt!r};", text)
+            text = re.sub(r"(?m)^writeInterval\s+[^;]+;",
+                          f"writeInterval {max(1, round(END_MS/1000/dt/20))};", text)
+        if accuracy:
+            open(props, "a").write(f"\naccuracy {accuracy};\n")
+            text = re.sub(r"(?m)^writeControl\s+[^;]+;", "writeControl adjustableRunTime;", text)
+            text = re.sub(r"(?m)^writeInterval\s+[^;]+;",
+                          f"writeInterval {END_MS/1000/20!r};", text)
+            text += "\nadjustTimeStep yes;\nmaxDeltaT 1e-5;\n"
+        open(cd, "w").write(text)
+        rc, _ = fc.cpuRun(["fiberFoam"], case, "log.fiberFoam")
+        if rc != 0:
+            return fatal(f"{case}/log.fiberFoam")
+        return summary(case, f"{case}/log.fiberFoam")
 
     def run(self, work, s):
-        shutil.rmtree(work, ignore_errors=True)
-        shutil.copytree(TUTORIAL, work, ignore=shutil.ignore_patterns(
-            "fibers-*", "flow-*", "*.png", "log.*"))
-        setModels(f"{work}/fibers/constant/fiberCloudProperties", VARIANTS[s["variant"]])
-        with open(f"{work}/log.Allrun", "w") as log:
-            rc = subprocess.call(["./Allrun", "-pairs", PAIR, "-endTime", str(END_MS/1000)],
-                                 cwd=work, stdout=log, stderr=subprocess.STDOUT)
-        r = {"measure": "change of cuts per fiber against the full model",
-             "strain": END_MS, "segments": "", "steps": ""}
-        fiberLog = f"{work}/fibers-{PAIR}/log.fiberFoam"
-        if rc != 0 or not os.path.isfile(f"{work}/summary.csv"):
-            msg = "Allrun failed"
-            if os.path.isfile(fiberLog):
-                m = re.search(r"FOAM FATAL (?:IO )?ERROR.*?\n\s*\n?(.*?)\n",
-                              open(fiberLog).read(), re.S)
-                msg = m.group(1).strip()[:300] if m else msg
-            r.update(ok=False, message=msg)
+        root = os.path.dirname(work)
+        r = {"strain": END_MS, "segments": "", "steps": "", "adaptive": "accuracy" in s}
+        try:
+            if "variant" in s:
+                ref = self.variant(root, "full model")
+                res = ref if s["variant"] == "full model" else \
+                    self.variant(root, s["variant"], VARIANTS[s["variant"]])
+                r["measure"] = "change of cuts per fiber against the full model"
+                refName = "full model"
+            else:
+                ref = self.variant(root, f"deltaT {REF_DT:g}", dt=REF_DT)
+                if isinstance(ref, str):
+                    raise RuntimeError(f"gate reference stopped: {ref}")
+                res = self.variant(root, f"deltaT {s['dt']:g}", dt=s["dt"]) if "dt" in s else \
+                    self.variant(root, f"accuracy {s['accuracy']}", accuracy=s["accuracy"])
+                r["measure"] = f"change of cuts per fiber against deltaT {REF_DT:g} s"
+                refName = f"deltaT {REF_DT:g} s"
+        except RuntimeError as e:
+            r.update(ok=False, message=str(e), measure="")
             return r
-        row = next(csv.DictReader(open(f"{work}/summary.csv")))
-        text = open(fiberLog).read()
-        cpu = float(re.findall(r"ExecutionTime = ([0-9.eE+-]+) s", text)[-1])
-        segs = re.findall(r"segments (\d+)", text)
-        steps = round(END_MS/1000/2.5e-7)
-        cuts = float(row["cutsPerFiber"])
-        if s["variant"] == "full model":
-            self.full = (cuts, float(row["meanL_after_mm"]))
-        full = getattr(self, "full", (cuts, float(row["meanL_after_mm"])))
-        r.update(ok=True, cpu=cpu, error=abs(cuts - full[0]),
-                 segments=int(segs[-1]) if segs else "", steps=steps,
-                 message=f"cuts per fiber {cuts:g} (full {full[0]:g}), mean length after "
-                         f"the gate {row['meanL_after_mm']} mm (full {full[1]:g})")
+        if isinstance(res, str):
+            r.update(ok=False, message=res)
+            return r
+        cuts, meanL, cpu, segs, steps = res
+        r.update(ok=True, cpu=cpu, error=abs(cuts - ref[0]), segments=segs, steps=steps,
+                 message=f"cuts per fiber {cuts:g} ({refName} {ref[0]:g}), mean length after "
+                         f"the gate {meanL:g} mm ({refName} {ref[1]:g})")
         return r
