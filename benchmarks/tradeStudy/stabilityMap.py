@@ -162,6 +162,116 @@ def runCase(work, S, rp, nSeg, dtFactor, eta=1000.0, gdot=1.0, strain=STRAIN, gu
     return out
 
 
+# Dense packings (issue 12, section 4: 16 % random 3-D where phi rp <= 4,
+# 35 % as planar bundles): the cells of tests/cases/denseContact at small
+# size, with E = S eta gdot; contacts excludedVolume (defaults, implicit
+# treatment), Coulomb mu 0.5, wallPlanes, x cyclic; to strain 1. No closed
+# form: a run that ends is checked by that test's check.py (no pair or wall
+# overlap beyond the bound derived there, segments and length conserved,
+# contacts reached, no guard violation in the log): "ran" if it passes,
+# "wrong" if not.
+DENSE_GDOT, DENSE_ETA = 0.5, 12.2
+DENSE_S = (1e-3, 1e6, 1e16)
+DENSE_DT_FACTORS = (1.0, 2.0, 10.0)     # gdot dt 0.01, 0.02 (shearCell's stable limit), 0.1
+DENSE = {   # mode: fraction, d [m], rp values, segment values, fibers (0: enough
+    # that the cell's sides in y and z hold a fiber, 6 phi rp^2/pi, at least 40)
+    "random16": (0.16, 0.4e-3, (5, 20), (1, 4), 0),
+    "planar35": (0.35, 0.5e-3, (25,), (1, 8), 120),   # tests/cases/denseContact's bundles
+}
+TESTS = os.path.join(here, "..", "..", "tests", "cases")
+
+
+def denseCase(work, mode, S, rp, nSeg, dtFactor, guardStop=True, strain=1.0):
+    sys.path.insert(0, os.path.join(TESTS, "fiberCases"))
+    from fiberCases import makeCase, write
+    phi, d, _, _, n = DENSE[mode]
+    n = n or max(40, math.ceil(6*phi*rp*rp/math.pi))
+    L = rp*d
+    E = S*DENSE_ETA*DENSE_GDOT
+    v = n*math.pi*(d/2)**2*L/phi
+    if mode == "random16":
+        lx = max(1.5*max(L, (v/1.5)**(1/3)), 3*L)   # the cell list: lx > 2 (l + range)
+        ly = lz = math.sqrt(v/lx)
+        orient = ("orientation { type random3D; }\npacking grow;\n"
+                  "growCoeffs { maxSweeps 40000; logEvery 1000; startScale 0.6;"
+                  " maxGrowth 0.005; }\n")
+    else:
+        lz = 8*d
+        lx = max(math.sqrt(v/lz), 2.6*L)
+        ly = v/(lx*lz)
+        orient = "orientation { type aligned; direction (1 0 0); }\npacking lattice;\n"
+    cloud = (f"material {{ rho 1000; E {E!r}; sigmaU 1e30; }}\n"
+             "hydrodynamics { model beadChain; }\n"
+             f"flowProvider {{ model analytic; analyticCoeffs {{ flow simpleShear;"
+             f" shearRate {DENSE_GDOT!r}; nu {DENSE_ETA/1000!r}; }} }}\n"
+             "integrator { model adamsBashforth2; }\n"
+             "bending { model linearHinge; linearHingeCoeffs { implicit true; } }\n"
+             f"contact {{ model excludedVolume; excludedVolumeCoeffs {{"
+             f" shearRateRef {DENSE_GDOT!r}; treatment implicit; }} }}\n"
+             "friction { model coulomb; coulombCoeffs { mu 0.5; } }\n"
+             "wall { model wallPlanes; }\nbreakage { model none; }\n"
+             f"guard {{ stop {'true' if guardStop else 'false'}; }}\n")
+    dt = dtFactor*0.01/DENSE_GDOT
+    shutil.rmtree(work, ignore_errors=True)
+    makeCase(work, (0, -ly/2, -lz/2), (lx, ly/2, lz/2),
+             (max(2, int(lx/2e-3)), max(2, int(ly/2e-3)), max(1, int(lz/2e-3))),
+             {"left": ("cyclic; neighbourPatch right", ["xmin"]),
+              "right": ("cyclic; neighbourPatch left", ["xmax"]),
+              "walls": ("wall", ["ymin", "ymax", "zmin", "zmax"])},
+             [], d, cloud, endTime=strain/DENSE_GDOT, deltaT=dt,
+             writeInterval=max(1, round(0.25/(dtFactor*0.01))), logInterval=100000)
+    m = 1.05*d/2
+    write(f"{work}/system/fiberSeedDict", "system", "fiberSeedDict", f"""
+cloud fiberCloud;
+method box;
+boxCoeffs {{ min ({m!r} {-ly/2 + m!r} {-lz/2 + m!r}); max ({lx - m!r} {ly/2 - m!r} {lz/2 - m!r}); }}
+count {n};
+length {{ distribution fixed; value {L!r}; }}
+diameter {{ distribution fixed; value {d!r}; }}
+nSegments {nSeg};
+{orient}seed 5;
+""")
+    with open(f"{work}/params", "w") as f:
+        f.write(f"{L!r} {d!r} {nSeg} {n} {lx!r} {ly!r} {lz!r}\n")
+    out = {"S": S, "rp": rp, "segments": nSeg, "dtFactor": dtFactor, "eta": DENSE_ETA,
+           "gdot": DENSE_GDOT, "E": E, "bendingNumber": S*forgacsMason(rp), "error": "",
+           "bound": "", "hingeRateRatio": "", "fraction": mode,
+           "guard": "on" if guardStop else "off"}
+    for app in ("blockMesh", "fiberSeed"):
+        rc, _ = fc.cpuRun([app], work, f"log.{app}")
+        if rc != 0:
+            out.update(status="setup failed", message=f"{app} failed")
+            return out
+    rc, _ = fc.cpuRun(["fiberFoam"], work, "log.fiberFoam")
+    log = open(f"{work}/log.fiberFoam", errors="replace").read()
+    finite = finiteFields(work)
+    if rc != 0:
+        m = re.search(r"FOAM FATAL (?:IO )?ERROR.*?\n\s*\n?(.*?)\n", log, re.S)
+        out["status"] = "stopped" if m and finite else "wrong"
+        out["message"] = (m.group(1).strip() if m else f"exit {rc} without a FatalError")[:600]
+        return out
+    if not finite:
+        out.update(status="wrong", message="a written field holds nan or inf")
+        return out
+    import subprocess
+    chk = subprocess.run(["/usr/bin/python3", os.path.join(TESTS, "denseContact", "check.py"),
+                          work, os.path.join(TESTS, "fiberCases")],
+                         capture_output=True, text=True)
+    text = (chk.stdout + chk.stderr).strip().splitlines()
+    if chk.returncode == 0:
+        out.update(status="ran", message="")
+    else:
+        out.update(status="wrong",
+                   message="; ".join(x for x in text if x.startswith("FAILED"))[:600])
+    return out
+
+
+def denseCases():
+    """The dense part of the map: (mode, S, rp, segments, deltaT factor)"""
+    return [(mode, S, rp, n, f) for mode, (_, _, rps, segs, _) in DENSE.items()
+            for f in DENSE_DT_FACTORS for S in DENSE_S for rp in rps for n in segs]
+
+
 def corners():
     """The 16 extreme corners: S, rp, segments (l/d >= 1), deltaT factor"""
     out = []
@@ -200,8 +310,10 @@ def plot(rows, out):
     colours = {"accurate": "tab:green", "ran": "tab:olive", "stopped": "tab:orange",
                "wrong": "tab:red"}
     fig, axes = plt.subplots(1, len(DT_FACTORS), figsize=(6*len(DT_FACTORS), 4.5), squeeze=False)
+    single = [r for r in rows if str(r.get("fraction", "0")) in ("0", "")]
+    dense = [r for r in rows if str(r.get("fraction", "0")) not in ("0", "")]
     for ax, f in zip(axes[0], DT_FACTORS):
-        for r in rows:
+        for r in single:
             if float(r["dtFactor"]) != f:
                 continue
             x = math.log10(float(r["S"]))
@@ -215,11 +327,47 @@ def plot(rows, out):
         ax.legend(fontsize=8, loc="upper left")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "stabilityMap.png"), dpi=110)
+    plt.close(fig)
+    if dense:
+        plotDense(dense, out, plt, colours)
+
+
+def plotDense(rows, out, plt, colours):
+    """The dense part: rows (fraction, rp, segments), x log10 S; a run with
+    the guard off is the hollow marker beside its guarded one"""
+    lines = [(mode, rp, n) for mode, (_, _, rps, segs, _) in DENSE.items()
+             for rp in rps for n in segs]
+    fig, axes = plt.subplots(1, len(DENSE_DT_FACTORS), figsize=(5.5*len(DENSE_DT_FACTORS), 3.6),
+                             squeeze=False)
+    for ax, f in zip(axes[0], DENSE_DT_FACTORS):
+        for r in rows:
+            if float(r["dtFactor"]) != f:
+                continue
+            y = lines.index((r["fraction"], int(r["rp"]), int(r["segments"])))
+            st = r["status"].split(" ")[0]
+            off = r.get("guard") == "off"
+            ax.scatter(math.log10(float(r["S"])) + (0.35 if off else 0), y,
+                       s=60, marker="s", c="none" if off else colours.get(st, "k"),
+                       edgecolors=colours.get(st, "k"))
+        ax.set_yticks(range(len(lines)), [f"{m[:-2]} {m[-2:]} %, rp {rp}, {n} seg"
+                                          for m, rp, n in lines], fontsize=8)
+        ax.set_xlabel("log10 E/(eta gdot)   (hollow, right: the same with the guard off)")
+        ax.set_title(f"dense, gdot dt = {0.01*f:g} ({f:g} x recommended), strain 1")
+        for k, c in colours.items():
+            ax.scatter([], [], c=c, marker="s", label=k)
+        ax.legend(fontsize=7, loc="upper right")
+        ax.set_ylim(-0.6, len(lines) - 0.4)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "stabilityMapDense.png"), dpi=110)
+    plt.close(fig)
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--corners", action="store_true")
+    ap.add_argument("--dense", action="store_true",
+                    help="only the dense part (16 %% random, 35 %% planar), the single-fiber "
+                         "rows kept from OUT/stabilityMap.csv")
     ap.add_argument("--out", default=os.path.join(os.environ.get("FIBERFOAM_DIR", "."),
                                                   "docs", "tradeStudy"))
     ap.add_argument("--work", default=os.path.join(os.environ.get("FIBERFOAM_DIR", "."),
@@ -228,6 +376,8 @@ def main():
     os.makedirs(a.work, exist_ok=True)
     if a.corners:
         cases = corners()
+    elif a.dense:
+        cases = []
     else:
         cases = [(S, rp, n, f) for f in DT_FACTORS for S in S_VALUES for rp in RP_VALUES
                  for n in SEG_VALUES if rp/n >= 1]
@@ -243,21 +393,50 @@ def main():
               + (f"  ({r['message']})" if r["message"] else ""), flush=True)
         if r["status"] != "wrong":
             shutil.rmtree(d, ignore_errors=True)
-    ok, msg = scalingCheck(a.work)
+    if not a.corners:
+        for k, (mode, S, rp, n, f) in enumerate(denseCases()):
+            d = os.path.join(a.work, f"dense{k}")
+            r = denseCase(d, mode, S, rp, n, f)
+            rows.append(r)
+            print(f"{mode} S {S:8.0e} rp {rp:3d} segments {n:2d} dt x{f:<6g}: "
+                  f"{r['status']:>8}" + (f"  ({r['message']})" if r["message"] else ""),
+                  flush=True)
+            if r["status"] == "stopped" and "step from time" in r["message"] \
+                    and sum(x.get("guard") == "off" for x in rows) < 4:
+                # what the guard prevents (a stop during the run, not at the
+                # start): the same case with the guard warning only
+                g = denseCase(d + "-guardOff", mode, S, rp, n, f, guardStop=False)
+                g["status"] = {"ran": "ran (guard off)"}.get(g["status"], g["status"] + " (guard off)")
+                rows.append(g)
+                print(f"   the same, guard off: {g['status']}"
+                      + (f"  ({g['message']})" if g["message"] else ""), flush=True)
+                shutil.rmtree(d + "-guardOff", ignore_errors=True)
+            if r["status"] != "wrong":
+                shutil.rmtree(d, ignore_errors=True)
+    ok, msg = (True, "not run (--dense)") if a.dense else scalingCheck(a.work)
     print(f"scaling check (same S = 1e6 at eta 1e-3, gdot 1e4 and eta 1e5, gdot 1e-2): "
           f"{'passed' if ok else 'FAILED'}: {msg}")
-    nWrong = sum(r["status"] == "wrong" for r in rows)
+    nWrong = sum(r["status"] == "wrong" for r in rows)    # guard off: not counted
     if not a.corners:
         os.makedirs(a.out, exist_ok=True)
-        fields = ["S", "rp", "segments", "dtFactor", "eta", "gdot", "E", "bendingNumber",
-                  "hingeRateRatio", "status", "error", "bound", "message"]
+        fields = ["fraction", "guard", "S", "rp", "segments", "dtFactor", "eta", "gdot", "E",
+                  "bendingNumber", "hingeRateRatio", "status", "error", "bound", "message"]
+        old = os.path.join(a.out, "stabilityMap.csv")
+        if a.dense and os.path.isfile(old):
+            rows = [r for r in csv.DictReader(open(old))
+                    if r.get("fraction", "0") in ("0", "", None)] + rows
+        for r in rows:
+            if r.get("fraction") in (None, ""):
+                r["fraction"] = "0"
+            r.setdefault("guard", "on")
         with open(os.path.join(a.out, "stabilityMap.csv"), "w", newline="") as fh:
             w = csv.DictWriter(fh, fieldnames=fields)
             w.writeheader()
             w.writerows(rows)
         plot(rows, a.out)
         print(f"stabilityMap: wrote {a.out}/stabilityMap.csv and stabilityMap.png")
-    counts = {s: sum(r["status"] == s for r in rows) for s in ("accurate", "ran", "stopped", "wrong")}
+    counts = {s: sum(r["status"] == s and r.get("guard", "on") == "on" for r in rows)
+              for s in ("accurate", "ran", "stopped", "wrong")}
     print("stabilityMap: " + ", ".join(f"{v} {k}" for k, v in counts.items()))
     sys.exit(1 if nWrong or not ok else 0)
 

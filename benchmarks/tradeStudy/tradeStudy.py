@@ -12,6 +12,7 @@ import argparse
 import csv
 import math
 import os
+import re
 import sys
 import time
 
@@ -210,6 +211,8 @@ def main():
     ap.add_argument("--quick", action="store_true", help="fewer deltaT values")
     ap.add_argument("--append", action="store_true",
                     help="keep the other scenes' rows of OUT/tradeStudy.csv, replace these")
+    ap.add_argument("--only", metavar="REGEX",
+                    help="run only the knob values whose 'knob value' matches (with --append)")
     ap.add_argument("--replot", metavar="CSV",
                     help="redraw the plots and tables of a written tradeStudy.csv, run nothing")
     ap.add_argument("--out", default=os.path.join(os.environ.get("FIBERFOAM_DIR", "."),
@@ -231,6 +234,8 @@ def main():
             sys.exit(f"tradeStudy: unknown scene {name}; known: {', '.join(SCENES)}")
         scene = SCENES[name]
         for k, (knob, value, settings) in enumerate(scene.knobs(a.quick)):
+            if a.only and not re.search(a.only, f"{knob} {value}"):
+                continue
             work = os.path.join(a.work, f"{name}-{knob}-{k}")
             try:
                 r = scene.run(work, settings)
@@ -251,8 +256,10 @@ def main():
                   + (f"  ({r['message']})" if not r["ok"] else ""), flush=True)
     if a.append and os.path.isfile(os.path.join(a.out, "tradeStudy.csv")):
         names = set(a.scenes.split(","))
+        new = {(r["scene"], r["knob"], r["value"]) for r in rows}
         rows = [r for r in readRows(os.path.join(a.out, "tradeStudy.csv"))
-                if r["scene"] not in names] + rows
+                if r["scene"] not in names
+                or (a.only and (r["scene"], r["knob"], r["value"]) not in new)] + rows
     orders = observedOrders(rows)
     for scene, tag, slope, n in orders:
         print(f"observed order: {scene} {tag}: {slope:.2f} ({n} points)")

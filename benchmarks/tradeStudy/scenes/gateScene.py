@@ -10,15 +10,17 @@ summarised by the tutorial's plotGate.py:
   result and the cost): friction none, breakage none, and contact none
   (with wall none: walls act through the contact law), against the full
   model;
-- deltaT: 1.25e-7 s (the reference: every knob at its finest; the flow is
-  the tutorial's mesh, cellPoint), 2.5e-7 (the tutorial's), 5e-7, 1e-6;
+- deltaT: 2.5e-7 s (the tutorial's, the reference: the finest step run
+  here, 1.25e-7 s would cost twice the tutorial's CPU; the flow is the
+  tutorial's mesh, cellPoint), 5e-7, 1e-6 s;
 - accuracy: the presets, with fiberFoam's adjustTimeStep (the preset's
   maxStrain, the contact limits, half the guard's explicit limits) from
   deltaT 2.5e-7 s; their saving against the fixed deltaT at equal error.
 
 No closed form: the "error" is the change of the cuts per fiber (the
 tutorial's summary.csv) against the full model (subModels) or against the
-1.25e-7 s reference (deltaT, accuracy); the message gives the mean length
+2.5e-7 s reference (deltaT, accuracy: how converged it is, the change
+at 5e-7 s); the message gives the mean length
 past the gate. Cuts are counts (19 in 30 fibers): the error moves in steps
 of 1/30. CPU: fiberFoam's own (its log's ExecutionTime; the start-up is
 under 1 % of the 48,000 steps), per ms of flow time in the column "per unit
@@ -45,7 +47,7 @@ VARIANTS = {
                               "wall": "wall            { model none; }"},
 }
 DT = 2.5e-7             # the tutorial's deltaT for ramie [s]
-REF_DT = 1.25e-7
+REF_DT = 2.5e-7         # the finest run: 1.25e-7 s would take twice the tutorial's CPU
 PRESETS = ("fast", "balanced", "accurate")
 
 
@@ -78,6 +80,10 @@ def summary(case, log):
             int(segs[-1]) if segs else "", nAdapt + 1 if nAdapt else round(END_MS/1000/DT))
 
 
+def finished(log):
+    return os.path.isfile(log) and re.search(r"(?m)^End\s*$", open(log).read()) is not None
+
+
 def fatal(log):
     m = re.search(r"FOAM FATAL (?:IO )?ERROR.*?\n\s*\n?(.*?)\n", open(log).read(), re.S)
     return m.group(1).strip()[:300] if m else "fiberFoam failed"
@@ -89,22 +95,24 @@ class Gate:
     def knobs(self, quick):
         out = [("subModels", v, dict(variant=v)) for v in VARIANTS]
         out += [("deltaT", f"{dt:g}", dict(dt=dt)) for dt in
-                ((5e-7,) if quick else (2.5e-7, 5e-7, 1e-6))]
+                ((5e-7,) if quick else (5e-7, 1e-6))]
         out += [("accuracy", p, dict(accuracy=p)) for p in PRESETS]
         return out
 
     def base(self, root):
         """The tutorial's Allrun, once: the flow and the full model"""
         base = os.path.join(root, "gate-base")
-        if os.path.isfile(f"{base}/summary.csv"):
+        if finished(f"{base}/fibers-{PAIR}/log.fiberFoam"):
             return base
         shutil.rmtree(base, ignore_errors=True)
         shutil.copytree(TUTORIAL, base, ignore=shutil.ignore_patterns(
             "fibers-*", "flow-*", "*.png", "log.*"))
         with open(f"{base}/log.Allrun", "w") as log:
-            rc = subprocess.call(["./Allrun", "-pairs", PAIR, "-endTime", str(END_MS/1000)],
-                                 cwd=base, stdout=log, stderr=subprocess.STDOUT)
-        if rc != 0 or not os.path.isfile(f"{base}/summary.csv"):
+            subprocess.call(["./Allrun", "-pairs", PAIR, "-endTime", str(END_MS/1000)],
+                            cwd=base, stdout=log, stderr=subprocess.STDOUT)
+        # the rendering at its end (pvpython under xvfb-run) is not needed
+        # here and fails where no OpenGL is available
+        if not finished(f"{base}/fibers-{PAIR}/log.fiberFoam"):
             raise RuntimeError("gate: the tutorial's Allrun failed "
                                f"({base}/log.Allrun, {fatal(f'{base}/fibers-{PAIR}/log.fiberFoam')})")
         return base

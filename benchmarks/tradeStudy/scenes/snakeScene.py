@@ -52,9 +52,11 @@ class Snake:
                                                   "maxRotation": LIMITS["maxRotation"]*f,
                                                   "maxHingeAngleChange":
                                                   LIMITS["maxHingeAngleChange"]*f})))
+        # what bending buys (README "Sub-models per tutorial"): free hinges
+        out.append(("subModels", "bending none", dict(gdotDt=0.01, bending="none")))
         return out
 
-    def _run(self, work, gdotDt, limits=None):
+    def _run(self, work, gdotDt, limits=None, bending="linearHinge"):
         def write(case):
             fc.boxMesh(case, (-0.5, -0.5, -0.05), (0.5, 0.5, 0.05), (1, 1, 1))
             fc.seedDict(case, D)
@@ -70,7 +72,8 @@ class Snake:
                                  "analyticCoeffs": {"flow": "simpleShear",
                                                     "shearRate": float(GDOT), "nu": 1.0}},
                 "integrator": {"model": "adamsBashforth2"},
-                "bending": {"model": "linearHinge", "linearHingeCoeffs": {"implicit": True}},
+                "bending": {"model": "linearHinge", "linearHingeCoeffs": {"implicit": True}}
+                if bending == "linearHinge" else {"model": bending},
                 "logInterval": 10000000,
                 "orientationInterval": 1 if limits else max(1, round(SAMPLE/gdotDt)),
             }
@@ -90,7 +93,7 @@ class Snake:
 
     def run(self, work, s):
         tRef, eRef, thRef = self.reference(work)
-        r = self._run(work, s["gdotDt"], s.get("limits"))
+        r = self._run(work, s["gdotDt"], s.get("limits"), s.get("bending", "linearHinge"))
         if r["ok"]:
             t, e, th = fc.readOrientations(work)[0]
             times = SAMPLE/GDOT*np.arange(1, round(STRAIN/SAMPLE) + 1)
