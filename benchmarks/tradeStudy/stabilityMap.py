@@ -355,7 +355,8 @@ def plotDense(rows, out, plt, colours):
         ax.set_title(f"dense, gdot dt = {0.01*f:g} ({f:g} x recommended), strain 1")
         for k, c in colours.items():
             ax.scatter([], [], c=c, marker="s", label=k)
-        ax.legend(fontsize=7, loc="upper right")
+        ax.legend(fontsize=7, loc="center right")
+        ax.set_xlim(-4.5, 23)       # the legend right of S = 1e16
         ax.set_ylim(-0.6, len(lines) - 0.4)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "stabilityMapDense.png"), dpi=110)

@@ -145,6 +145,30 @@ def plots(rows, out):
         fig.savefig(os.path.join(out, name), dpi=110)
         plt.close(fig)
         names.append(name)
+    # adaptive against fixed deltaT, error against steps (exact, no timing noise)
+    for scene in sorted({r["scene"] for r in rows if r.get("adaptive") == "yes"}):
+        fixed = sorted([r for r in rows if r["scene"] == scene and r["knob"] == "deltaT"
+                        and r["status"] == "ok" and r["error"]], key=lambda r: float(r["steps"]))
+        adapt = [r for r in rows if r["scene"] == scene and r.get("adaptive") == "yes"
+                 and r["status"] == "ok" and r["error"]]
+        fig, ax = plt.subplots(figsize=(6, 4.2))
+        ax.loglog([float(r["steps"]) for r in fixed], [r["error"] for r in fixed], "o-",
+                  label="fixed deltaT")
+        ax.loglog([float(r["steps"]) for r in adapt], [r["error"] for r in adapt], "s",
+                  label="adjustTimeStep")
+        for r in fixed + adapt:
+            ax.annotate(r["value"], (float(r["steps"]), r["error"]), fontsize=7,
+                        xytext=(3, 3), textcoords="offset points")
+        ax.set_xlabel("time steps")
+        ax.set_ylabel(adapt[0]["measure"])
+        ax.set_title(f"{scene}: adaptive against fixed deltaT", fontsize=9)
+        ax.legend(fontsize=8)
+        ax.grid(True, which="both", alpha=0.3)
+        fig.tight_layout()
+        name = f"{scene}-adaptiveSaving.png"
+        fig.savefig(os.path.join(out, name), dpi=110)
+        plt.close(fig)
+        names.append(name)
     return names
 
 
