@@ -12,7 +12,7 @@ summarised by the tutorial's plotGate.py:
   model;
 - deltaT: 2.5e-7 s (the tutorial's, the reference: the finest step run
   here, 1.25e-7 s would cost twice the tutorial's CPU; the flow is the
-  tutorial's mesh, cellPoint), 5e-7, 1e-6 s;
+  tutorial's mesh, cellPoint), 4e-7, 5e-7, 1e-6 s;
 - accuracy: the presets, with fiberFoam's adjustTimeStep (the preset's
   maxStrain, the contact limits, half the guard's explicit limits) from
   deltaT 2.5e-7 s; their saving against the fixed deltaT at equal error.
@@ -95,7 +95,7 @@ class Gate:
     def knobs(self, quick):
         out = [("subModels", v, dict(variant=v)) for v in VARIANTS]
         out += [("deltaT", f"{dt:g}", dict(dt=dt)) for dt in
-                ((5e-7,) if quick else (5e-7, 1e-6))]
+                ((5e-7,) if quick else (4e-7, 5e-7, 1e-6))]
         out += [("accuracy", p, dict(accuracy=p)) for p in PRESETS]
         return out
 
