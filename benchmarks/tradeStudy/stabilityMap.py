@@ -272,6 +272,13 @@ def denseCases():
             for f in DENSE_DT_FACTORS for S in DENSE_S for rp in rps for n in segs]
 
 
+# Dense corners for the case test (tests/cases/stabilityDenseCorners): the
+# fastest step that runs, a start-up stop, a stop during the run on the
+# overlap bound, and the planar bundles at twice the recommended step
+DENSE_CORNERS = (("random16", 1e-3, 5, 4, 10.0), ("random16", 1e16, 20, 4, 1.0),
+                 ("random16", 1e6, 20, 1, 2.0), ("planar35", 1e-3, 25, 8, 2.0))
+
+
 def corners():
     """The 16 extreme corners: S, rp, segments (l/d >= 1), deltaT factor"""
     out = []
@@ -366,6 +373,8 @@ def plotDense(rows, out, plt, colours):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--corners", action="store_true")
+    ap.add_argument("--denseCorners", action="store_true",
+                    help="the 4 dense corners only (tests/cases/stabilityDenseCorners)")
     ap.add_argument("--dense", action="store_true",
                     help="only the dense part (16 %% random, 35 %% planar), the single-fiber "
                          "rows kept from OUT/stabilityMap.csv")
@@ -375,6 +384,15 @@ def main():
                                                    "platforms", "stabilityMap"))
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
+    if a.denseCorners:
+        bad = 0
+        for k, c in enumerate(DENSE_CORNERS):
+            r = denseCase(os.path.join(a.work, f"denseCorner{k}"), *c)
+            bad += r["status"] not in ("ran", "stopped")
+            print(f"{c[0]} S {c[1]:8.0e} rp {c[2]:3d} segments {c[3]:2d} dt x{c[4]:<6g}: "
+                  f"{r['status']:>8}" + (f"  ({r['message']})" if r["message"] else ""),
+                  flush=True)
+        sys.exit(1 if bad else 0)
     if a.corners:
         cases = corners()
     elif a.dense:

@@ -82,7 +82,7 @@ def adaptiveSavings(rows):
     measured. Steps are exact, CPU times are as noisy as the table's."""
     out = []
     for r in rows:
-        if r.get("adaptive") != "yes" or r["status"] != "ok" or not r["error"]:
+        if r.get("adaptive") != "yes" or r["status"] != "ok" or r["error"] is None:
             continue
         fixed = [f for f in rows if f["scene"] == r["scene"] and f["knob"] == "deltaT"
                  and f["status"] == "ok" and f["error"] and f["error"] > 0
@@ -90,6 +90,14 @@ def adaptiveSavings(rows):
         fixed.sort(key=lambda f: f["error"])
         e = [math.log(f["error"]) for f in fixed]
         cpu, steps = None, None
+        exact = [f for f in rows if f["scene"] == r["scene"] and f["knob"] == "deltaT"
+                 and f["status"] == "ok" and f["error"] == 0]
+        if r["error"] == 0 and exact:
+            # no difference from the reference: the fewest-step fixed run that
+            # has none either (the reference itself where it is a row)
+            best = min(exact, key=lambda f: float(f["steps"]))
+            out.append((r, best["cpu_s_per_unit_strain"], float(best["steps"])))
+            continue
         if len(fixed) >= 2 and e[0] <= math.log(r["error"]) <= e[-1]:
             x = math.log(r["error"])
             cpu = math.exp(np.interp(x, e, [math.log(f["cpu_s_per_unit_strain"]) for f in fixed]))
@@ -151,6 +159,8 @@ def plots(rows, out):
                         and r["status"] == "ok" and r["error"]], key=lambda r: float(r["steps"]))
         adapt = [r for r in rows if r["scene"] == scene and r.get("adaptive") == "yes"
                  and r["status"] == "ok" and r["error"]]
+        if not fixed or not adapt:
+            continue        # nothing to draw on log axes (errors 0: the gate)
         fig, ax = plt.subplots(figsize=(6, 4.2))
         ax.loglog([float(r["steps"]) for r in fixed], [r["error"] for r in fixed], "o-",
                   label="fixed deltaT")
@@ -176,7 +186,7 @@ def fmt(x, spec=".3g"):
     return "" if x is None or (isinstance(x, float) and math.isnan(x)) else format(x, spec)
 
 
-def writeTables(rows, orders, out, wall):
+def writeTables(rows, orders, out, wall, note=""):
     with open(os.path.join(out, "tradeStudy.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=FIELDS)
         w.writeheader()
@@ -185,7 +195,7 @@ def writeTables(rows, orders, out, wall):
     with open(os.path.join(out, "tradeStudy.md"), "w") as f:
         f.write("<!-- written by bin/fiberTradeStudy: do not edit -->\n")
         f.write(f"Written by `bin/fiberTradeStudy` in {wall:.0f} s wall "
-                f"({time.strftime('%Y-%m-%d')}, 2-core machine).\n\n")
+                f"({time.strftime('%Y-%m-%d')}, 2-core machine){note}.\n\n")
         f.write("| scene | knob | value | status | error | error measure | "
                 "CPU s / unit strain | segment-steps / CPU s |\n|---|---|---|---|---|---|---|---|\n")
         for r in rows:
@@ -288,7 +298,11 @@ def main():
     for scene, tag, slope, n in orders:
         print(f"observed order: {scene} {tag}: {slope:.2f} ({n} points)")
     wall = time.time() - t0
-    writeTables(rows, orders, a.out, wall)
+    note = ""
+    if a.append:
+        note = (f"; this run: {a.scenes}" + (f" (values matching {a.only})" if a.only else "")
+                + ", the other rows kept from the earlier table")
+    writeTables(rows, orders, a.out, wall, note)
     names = plots(rows, a.out)
     print(f"tradeStudy: wrote {a.out}/tradeStudy.csv, tradeStudy.md and {len(names)} plots "
           f"in {wall:.0f} s")
