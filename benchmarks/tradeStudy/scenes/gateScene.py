@@ -95,7 +95,7 @@ class Gate:
     def knobs(self, quick):
         out = [("subModels", v, dict(variant=v)) for v in VARIANTS]
         out += [("deltaT", f"{dt:g}", dict(dt=dt)) for dt in
-                ((5e-7,) if quick else (DT, 4e-7, 5e-7, 1e-6))]
+                ((5e-7,) if quick else (DT, 3e-7, 4e-7, 5e-7, 1e-6))]
         out += [("accuracy", p, dict(accuracy=p)) for p in PRESETS]
         return out
 
