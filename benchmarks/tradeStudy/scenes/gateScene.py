@@ -64,7 +64,7 @@ def setModels(props, changes):
     open(props, "w").write(text)
 
 
-def summary(case, log):
+def summary(case, log, dt=DT):
     """cuts per fiber, mean length past the gate [mm], fiberFoam CPU [s],
     segments of the last log line, steps (adaptive: the deltaT lines)"""
     if subprocess.call(["/usr/bin/python3", os.path.join(TUTORIAL, "plotGate.py"), "."],
@@ -77,7 +77,7 @@ def summary(case, log):
     segs = re.findall(r"segments (\d+)", text)
     nAdapt = len(re.findall(r"^deltaT = ", text, re.M))
     return (float(row["cutsPerFiber"]), float(row["meanL_after_mm"]), cpu,
-            int(segs[-1]) if segs else "", nAdapt + 1 if nAdapt else round(END_MS/1000/DT))
+            int(segs[-1]) if segs else "", nAdapt + 1 if nAdapt else round(END_MS/1000/dt))
 
 
 def finished(log):
@@ -126,7 +126,7 @@ class Gate:
             return summary(src, f"{src}/log.fiberFoam")     # the tutorial's own run
         case = os.path.join(base, f"fibers-{name.replace(' ', '_')}")
         if os.path.isfile(f"{case}/summary.csv"):
-            return summary(case, f"{case}/log.fiberFoam")
+            return summary(case, f"{case}/log.fiberFoam", dt or DT)
         shutil.rmtree(case, ignore_errors=True)
         for d in ("0", "constant", "system"):
             shutil.copytree(f"{src}/{d}", f"{case}/{d}")
@@ -149,7 +149,7 @@ class Gate:
         rc, _ = fc.cpuRun(["fiberFoam"], case, "log.fiberFoam")
         if rc != 0:
             return fatal(f"{case}/log.fiberFoam")
-        return summary(case, f"{case}/log.fiberFoam")
+        return summary(case, f"{case}/log.fiberFoam", dt or DT)
 
     def run(self, work, s):
         root = os.path.dirname(work)
