@@ -239,14 +239,22 @@ void Foam::fiberCloud::applyAccuracyPreset(dictionary& dict)
      && dict.subDict("bending").getOrDefault<word>("model", "") == "linearHinge"
     )
     {
+        // (an explicit keyword wins, silently: add() would warn)
         dictionary& c = dict.subDict("bending").subDictOrAdd("linearHingeCoeffs");
-        c.add("implicit", true, false);
+        if (!c.found("implicit"))
+        {
+            c.add("implicit", true);
+        }
     }
     const word provider(dict.subDict("flowProvider").get<word>("model"));
     if (provider != "analytic")
     {
-        dict.subDict("flowProvider").subDictOrAdd(provider + "Coeffs")
-            .add("interpolation", interp, false);
+        dictionary& c =
+            dict.subDict("flowProvider").subDictOrAdd(provider + "Coeffs");
+        if (!c.found("interpolation"))
+        {
+            c.add("interpolation", interp);
+        }
     }
     dict.subDictOrAdd("adjustTimeStepCoeffs").add("maxStrain", presetStrain_, false);
     Info<< "    accuracy " << preset << ": defaults (where no keyword is given)"
