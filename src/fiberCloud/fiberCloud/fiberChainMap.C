@@ -8,6 +8,7 @@
 #include "coreVectors.H"
 #include "fiberChainOrder.H"
 #include "fiberParallel.H"
+#include "fiberStraddle.H"
 #include "cyclicPolyPatch.H"
 #include <algorithm>
 
@@ -60,7 +61,16 @@ Foam::fiberChainMap::fiberChainMap(const fvMesh& mesh, const bool persistent)
         makePlanes();
         bounds_ = boundBox(mesh.points(), false);
     }
+    if (persistent_ && Pstream::parRun())
+    {
+        // parallel hook (fiberStraddle.H): fibers across processors
+        straddle_.reset(new fiberStraddle(*this));
+    }
 }
+
+
+Foam::fiberChainMap::~fiberChainMap()
+{}
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -634,6 +644,12 @@ void Foam::fiberChainMap::syncParticles()
         // since the last gather
         return;
     }
+    if (straddle_)
+    {
+        // parallel hook (fiberStraddle.H): the particles of the fibers
+        // across processors, on the processors holding their centres
+        straddle_->sync();
+    }
     for (int f = 0; f < fibers_.nFibers(); ++f)
     {
         if (!live_[f])
@@ -659,6 +675,33 @@ void Foam::fiberChainMap::syncParticles()
     }
     fullGather_ = true;
     ++nSyncs_;
+}
+
+
+void Foam::fiberChainMap::moveOrRemove
+(
+    const Vector<label>& D,
+    const int f,
+    std::vector<fiberSegment*>& removed,
+    label& nRemoved,
+    scalar& lengthOut
+)
+{
+    bool anyParked = false;
+    const bool allOut = moveFiber(D, f, anyParked);
+    if (anyParked)
+    {
+        parked_.push_back(label(fibers_.id[f]));
+    }
+    if (allOut)
+    {
+        const int k0 = fibers_.segBegin(f);
+        const int N = fibers_.nSegments(f);
+        recordExit(f, k0, N);
+        removed.insert(removed.end(), &segs_[k0], &segs_[k0] + N);
+        ++nRemoved;
+        lengthOut += fibers_.contourLength(f);
+    }
 }
 
 
@@ -753,6 +796,12 @@ void Foam::fiberChainMap::gatherAll
 )
 {
     sortSegments(cloud);
+    if (straddle_)
+    {
+        // parallel hook (fiberStraddle.H): the segments of this
+        // processor's fibers from the others
+        straddle_->exchange(cloud);
+    }
 
     clearFibers();
     forEachChain
@@ -801,6 +850,10 @@ void Foam::fiberChainMap::gatherAll
     forAll(cell_, k)
     {
         cell_[k] = segs_[k]->cell();
+    }
+    if (straddle_)
+    {
+        straddle_->afterGather();  // parallel hook (fiberStraddle.H)
     }
     fullGather_ = false;
     moveAll_ = false;
@@ -922,28 +975,31 @@ Foam::label Foam::fiberChainMap::scatter
     for (int o = 0; o < fibers_.nFibers(); ++o)
     {
         const int f = fiberInOrder(o);
-        if (!all && walkFiber(f))
+        const bool remote = straddle_ && straddle_->remote(f);
+        if (!remote && !all && walkFiber(f))
         {
             // Inside the mesh: the particles wait for the next sync
             continue;
         }
-        bool anyParked = false;
-        const bool allOut = moveFiber(D, f, anyParked);
-        if (anyParked)
+        if (straddle_)
         {
-            parked_.push_back(label(fibers_.id[f]));
+            // parallel hook (fiberStraddle.H): located after the loop
+            straddle_->defer(f);
+            continue;
         }
-        if (allOut)
+        moveOrRemove(D, f, removed, nRemoved, lengthOut);
+    }
+    if (straddle_)
+    {
+        // parallel hook (fiberStraddle.H): the fibers across processors
+        // keep their state; the others take the particle path
+        for (const int f : straddle_->resolve())
         {
-            const int k0 = fibers_.segBegin(f);
-            const int N = fibers_.nSegments(f);
-            recordExit(f, k0, N);
-            removed.insert(removed.end(), &segs_[k0], &segs_[k0] + N);
-            ++nRemoved;
-            lengthOut += fibers_.contourLength(f);
+            moveOrRemove(D, f, removed, nRemoved, lengthOut);
         }
     }
-    if (all || nRemoved)
+    // (parallel hook, fiberStraddle.H: a sync on every processor)
+    if (straddle_ ? fiberStraddle::any(all || nRemoved) : (all || nRemoved))
     {
         // The fibers change (removed, renumbered): every particle current,
         // the next gather reads them

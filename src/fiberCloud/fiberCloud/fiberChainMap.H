@@ -80,6 +80,7 @@ SourceFiles
 #include "fiberCrossingRecords.H"
 #include "state/FiberSet.H"
 #include "geometry/PlanarMode.H"
+#include <memory>
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -87,12 +88,17 @@ SourceFiles
 namespace Foam
 {
 
+class fiberStraddle;
+
 /*---------------------------------------------------------------------------*\
                         Class fiberChainMap Declaration
 \*---------------------------------------------------------------------------*/
 
 class fiberChainMap
 {
+    // parallel hook (fiberStraddle.H): fibers across processors
+    friend class fiberStraddle;
+
     // Private data
 
         const fvMesh& mesh_;
@@ -197,6 +203,10 @@ class fiberChainMap
             std::vector<double> lengths_;
             std::vector<label> newCells_;
 
+        //- Parallel run on the persistent path: fibers across processors
+        //  (parallel hook, fiberStraddle.H); null otherwise
+        std::unique_ptr<fiberStraddle> straddle_;
+
 
     // Private Member Functions
 
@@ -300,6 +310,17 @@ class fiberChainMap
             const label nextFiberId
         );
 
+        //- Scatter: fiber f on the particle path (moved, parked, removed at
+        //  outlets: added to removed)
+        void moveOrRemove
+        (
+            const Vector<label>& D,
+            const int f,
+            std::vector<fiberSegment*>& removed,
+            label& nRemoved,
+            scalar& lengthOut
+        );
+
         //- Scatter: the outlet exit of fiber f (its N particles from
         //  segment k0 parked on the outlet faces) into exits_
         void recordExit(const int f, const int k0, const int N);
@@ -311,6 +332,9 @@ public:
 
         //- persistent: dataPath persistent (ignored on a 2-D mesh)
         fiberChainMap(const fvMesh& mesh, const bool persistent = false);
+
+    //- Destructor
+    ~fiberChainMap();
 
 
     // Member Functions

@@ -412,7 +412,8 @@ void Foam::fiberCloud::start()
     // fiber cut by the decomposition), the global next fiber id
     state_.nextFiberId() = fiberParallel::start
     (
-        *this, properties_(), contact_->active(), state_.nextFiberId()
+        *this, properties_(), contact_->active(), state_.nextFiberId(),
+        map_->persistent()
     );
     map_->gather(*this, E_, sigmaU_, state_.nextFiberId());
     contacts_.reset

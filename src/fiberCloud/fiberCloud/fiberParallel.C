@@ -99,7 +99,9 @@ namespace
     (
         const Cloud<fiberSegment>& cloud,
         const dictionary& properties,
-        label& maxId
+        const bool across,
+        label& maxId,
+        label& nAcross
     )
     {
         // Every fiber on one processor: the ids of each, compared on the
@@ -141,7 +143,8 @@ namespace
         }
         Pstream::scatter(bad);
         Pstream::scatter(nBad);
-        if (nBad)
+        nAcross = nBad;
+        if (nBad && !across)
         {
             FatalIOErrorInFunction(properties)
                 << "Cloud " << cloud.name() << " at time "
@@ -154,10 +157,12 @@ namespace
                     << bad[i + 1] << " and " << bad[i + 2];
             }
             FatalIOError
-                << nl << "In this build every fiber lies on one processor, which"
-                << " solves it (docs/parallel.md): decompose so that no fiber is"
-                << " cut (method simple or hierarchical, with the cuts between"
-                << " the fibers), or run serially" << exit(FatalIOError);
+                << nl << "Fibers across processors run on the persistent data"
+                << " path of a 3-D mesh only (docs/parallel.md); this run takes"
+                << " the particle path (a 2-D mesh, or dataPath particles):"
+                << " decompose so that no fiber is cut (method simple or"
+                << " hierarchical, with the cuts between the fibers), or run"
+                << " serially" << exit(FatalIOError);
         }
         return nSeg;
     }
@@ -171,7 +176,8 @@ Foam::label Foam::fiberParallel::start
     const Cloud<fiberSegment>& cloud,
     const dictionary& properties,
     const bool contacts,
-    const label nextFiberId
+    const label nextFiberId,
+    const bool across
 )
 {
     if (!Pstream::parRun())
@@ -201,12 +207,24 @@ Foam::label Foam::fiberParallel::start
     }
 
     label maxId = -1;
-    const labelList nSeg(checkWhole(cloud, properties, maxId));
+    label nAcross = 0;
+    const labelList nSeg
+    (
+        checkWhole(cloud, properties, across, maxId, nAcross)
+    );
     Info<< "fiberCloud " << name << ": parallel run on "
         << Pstream::nProcs() << " processors, segments per processor "
-        << flatOutput(nSeg) << ", every fiber on one processor (each"
-        << " solves its own fibers as in serial; docs/parallel.md)" << nl
-        << endl;
+        << flatOutput(nSeg) << ", ";
+    if (nAcross)
+    {
+        Info<< nAcross << " fibers across processors (each solved by the"
+            << " processor of its segment 0; docs/parallel.md)" << nl << endl;
+    }
+    else
+    {
+        Info<< "every fiber on one processor (each solves its own fibers as"
+            << " in serial; docs/parallel.md)" << nl << endl;
+    }
     return returnReduce(max(maxId + 1, nextFiberId), maxOp<label>());
 }
 

@@ -57,16 +57,18 @@ class flowProviderModel;
 namespace fiberParallel
 {
 
-//- Start of a dynamic cloud (after the first gather): in a parallel run
+//- Start of a dynamic cloud (before the first gather): in a parallel run
 //  stop (FatalIOError on the cloud's properties) for what does not run in
-//  parallel yet and for a fiber on several processors; log the
-//  decomposition. Returns the next fiber id over all processors
+//  parallel yet, and for a fiber on several processors unless across (the
+//  persistent data path: fiberStraddle.H); log the decomposition. Returns
+//  the next fiber id over all processors
 label start
 (
     const Cloud<fiberSegment>& cloud,
     const dictionary& properties,
     const bool contacts,
-    const label nextFiberId
+    const label nextFiberId,
+    const bool across
 );
 
 //- Before the flow provider is built: a frozen or timeSeries flow case is

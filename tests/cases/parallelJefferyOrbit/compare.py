@@ -17,7 +17,8 @@ may differ by TOL times the scale of their field, the largest magnitude
 in it or the one given by --scale FIELD=VALUE (for runs whose flows differ
 in round-off; the caller states why), and coordinates is left out (the
 same point may lie in another tet of the reconstructed mesh); the largest
-difference is printed. Exit status 1 on the first difference beyond it,
+difference is printed. --skip NAME[,NAME] leaves those fields out too.
+Exit status 1 on the first difference beyond it,
 with the file and index.
 """
 import os
@@ -57,9 +58,12 @@ def main():
     args = sys.argv[1:]
     tol = 0.0
     scales = {}
-    while args[:1] in (["--tol"], ["--scale"]):
+    extra = ()
+    while args[:1] in (["--tol"], ["--scale"], ["--skip"]):
         if args[0] == "--tol":
             tol = float(args[1])
+        elif args[0] == "--skip":
+            extra = tuple(args[1].split(","))
         else:
             field, value = args[1].split("=")
             scales[field] = float(value)
@@ -72,6 +76,7 @@ def main():
         da = os.path.join(a, t, "lagrangian", "fiberCloud")
         db = os.path.join(b, t, "lagrangian", "fiberCloud")
         skip = ("positions", "coordinates") if tol > 0 else ("positions",)
+        skip += extra
         names = sorted(n for n in os.listdir(da) if n not in skip)
         if not names:
             sys.exit(f"compare.py: no fields in {da}")

@@ -1,0 +1,51 @@
+#!/usr/bin/python3
+"""The parallelStraddle case (3-D, so the persistent data path): simple
+shear u = (y, 0, 0) in the box [-2, 2] x [-1, 1] x [-0.5, 0.5] (16 x 8 x 4
+cells, the sides outlets), cut at x = 0 by the simple (2 1 1)
+decomposition. Flexible fibers of 4 segments, d 0.05:
+- fiber 0, L 1, centred at the origin (u = 0 there), tilted (1, 0.3, 0.1):
+  its segments lie on both processors for the whole run (the centre stays
+  at the origin; it turns by a few degrees per second);
+- fiber 1, L 0.6, along x from x = -1.2 at y = 0.4: carried at 0.4 m/s
+  across the cut (on processor 0, then across, then on processor 1);
+- fiber 2, L 0.6, along x from x = 1.2 at y = -0.4 the other way;
+- fiber 3, L 0.4, from (1.4, 0.05, 0) along (0.3, 1, 0.2): on processor 1,
+  it leaves through the outlet x = 2 (a removal in a parallel run).
+setup.py <case> <fiberCases dir> [cyclic]: with cyclic the x sides are a
+cyclic pair and the cut is at y = 0 (simple (1 2 1)): fibers 1 and 2 then
+cross the cyclic (each whole on one processor) and fiber 0 lies across the
+cut."""
+import sys
+
+import numpy as np
+
+sys.path.insert(0, sys.argv[2])
+from fiberCases import makeCase, cloudDict, straight
+
+case = sys.argv[1]
+cyclic = len(sys.argv) > 3 and sys.argv[3] == "cyclic"
+if cyclic:
+    fibers = [straight((-0.45, -0.15, -0.05), (1, 0.3, 0.1), 1.0, 4),
+              straight((1.5, 0.6, 0.1), (1, 0.2, 0), 0.4, 4),
+              straight((-1.9, -0.6, -0.1), (1, -0.2, 0), 0.4, 4),
+              straight((0.2, 0.9, 0.2), (0.3, -1, 0.2), 0.4, 4)]
+    patches = {"sides": ("patch", ["ymin", "ymax", "zmin", "zmax"]),
+               "left": ("cyclic; neighbourPatch right", ["xmin"]),
+               "right": ("cyclic; neighbourPatch left", ["xmax"])}
+    n = "(1 2 1)"
+else:
+    fibers = [straight((-0.45, -0.15, -0.05), (1, 0.3, 0.1), 1.0, 4),
+              straight((-1.2, 0.4, 0.05), (1, 0.05, 0), 0.6, 4),
+              straight((1.2, -0.4, -0.05), (-1, 0.05, 0), 0.6, 4),
+              straight((1.4, 0.05, 0.0), (0.3, 1, 0.2), 0.4, 4)]
+    patches = {"sides": ("patch", ["xmin", "xmax", "ymin", "ymax", "zmin", "zmax"])}
+    n = "(2 1 1)"
+cloud = cloudDict("flow simpleShear; shearRate 1; nu 1;",
+                  material="rho 1; E 1e4; sigmaU 1e9;")
+makeCase(case, (-2, -1, -0.5), (2, 1, 0.5), (16, 8, 4), patches,
+         fibers, 0.05, cloud, endTime=4.0, deltaT=0.01, writeInterval=100,
+         logInterval=100)
+with open(f"{case}/system/decomposeParDict", "w") as f:
+    f.write("FoamFile { version 2.0; format ascii; class dictionary;"
+            f" object decomposeParDict; }}\nnumberOfSubdomains 2;\n"
+            f"method simple;\ncoeffs {{ n {n}; }}\n")
