@@ -288,10 +288,11 @@ void Foam::fiberParallel::checkProcessorFace
         << " its centre " << c << " moves from processor "
         << Pstream::myProcNo() << " across the processor patch "
         << pp.name() << " into processor " << pp.neighbProcNo() << "." << nl
-        << "A fiber across processors is not built yet (its segments"
-        << " would have to be solved together: docs/parallel.md). Decompose"
-        << " so that each fiber stays within one processor for the whole"
-        << " run, or run serially" << exit(FatalError);
+        << "On the particle path (a 2-D mesh, or dataPath particles) a fiber"
+        << " across processors is not built (docs/parallel.md; the"
+        << " persistent path of a 3-D mesh runs it). Decompose so that each"
+        << " fiber stays within one processor for the whole run, or run"
+        << " serially" << exit(FatalError);
 }
 
 

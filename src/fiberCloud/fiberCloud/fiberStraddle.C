@@ -238,18 +238,9 @@ void Foam::fiberStraddle::stopNowhere(const int f, const int i) const
 {
     const fiberCore::FiberSet& all = map_.fibers_;
     const int k = all.segBegin(f) + i;
-    labelHashSet procs;
-    for (int j = 0; j < all.nSegments(f); ++j)
-    {
-        const label h = holderProc_[all.segBegin(f) + j];
-        if (h >= 0)
-        {
-            procs.insert(h);
-        }
-    }
     FatalErrorInFunction
-        << "Fiber " << all.id[f] << " (across processors "
-        << flatOutput(procs.sortedToc()) << "), segment " << i
+        << "Fiber " << all.id[f] << " (across processors, solved by"
+        << " processor " << Pstream::myProcNo() << "), segment " << i
         << ": in the step to time " << map_.mesh_.time().timeName()
         << (holderProc_[k] == -2
             ? " its centre " : " (a segment parked on a boundary face) ")

@@ -17,7 +17,9 @@ may differ by TOL times the scale of their field, the largest magnitude
 in it or the one given by --scale FIELD=VALUE (for runs whose flows differ
 in round-off; the caller states why), and coordinates is left out (the
 same point may lie in another tet of the reconstructed mesh); the largest
-difference is printed. --skip NAME[,NAME] leaves those fields out too.
+difference is printed. --skip NAME[,NAME] leaves those fields out too;
+--abs FIELD=TOL compares that field within the absolute difference TOL
+(the caller states why) and prints its largest difference.
 Exit status 1 on the first difference beyond it,
 with the file and index.
 """
@@ -59,11 +61,15 @@ def main():
     tol = 0.0
     scales = {}
     extra = ()
-    while args[:1] in (["--tol"], ["--scale"], ["--skip"]):
+    absTol = {}
+    while args[:1] in (["--tol"], ["--scale"], ["--skip"], ["--abs"]):
         if args[0] == "--tol":
             tol = float(args[1])
         elif args[0] == "--skip":
             extra = tuple(args[1].split(","))
+        elif args[0] == "--abs":
+            field, value = args[1].split("=")
+            absTol[field] = float(value)
         else:
             field, value = args[1].split("=")
             scales[field] = float(value)
@@ -72,6 +78,7 @@ def main():
     signedZeros = 0
     nValues = 0
     worst = 0.0
+    worstAbs = {}
     for t in times:
         da = os.path.join(a, t, "lagrangian", "fiberCloud")
         db = os.path.join(b, t, "lagrangian", "fiberCloud")
@@ -89,6 +96,12 @@ def main():
             scale = scales.get(n, max([abs(float(x)) for x in va] + [0.0]))
             for k, (x, y) in enumerate(zip(va, vb)):
                 d = abs(float(x) - float(y))
+                if n in absTol:
+                    if d > absTol[n]:
+                        sys.exit(f"compare.py: {t}/{n}: number {k}: {x} vs {y}"
+                                 f" (difference {d:.3g} > {absTol[n]:g})")
+                    worstAbs[n] = max(worstAbs.get(n, 0.0), d)
+                    continue
                 if d > tol*scale:
                     sys.exit(f"compare.py: {t}/{n}: number {k}: {x} vs {y}"
                              f" (difference {d:.3g} > {tol:g} x {scale:.3g})")
@@ -99,7 +112,9 @@ def main():
             nValues += len(va)
     print(f"compare.py: {a} and {b} equal at times {' '.join(times)}"
           f" (tolerance {tol:g}): {nValues} numbers, {signedZeros} differ"
-          f" only in the sign of a zero, largest relative difference {worst:.3g}")
+          f" only in the sign of a zero, largest relative difference {worst:.3g}"
+          + "".join(f"; {n}: largest difference {d:.3g} (allowed {absTol[n]:g})"
+                    for n, d in worstAbs.items()))
 
 
 main()

@@ -14,7 +14,9 @@ decomposition. Flexible fibers of 4 segments, d 0.05:
 setup.py <case> <fiberCases dir> [cyclic]: with cyclic the x sides are a
 cyclic pair and the cut is at y = 0 (simple (1 2 1)): fibers 1 and 2 then
 cross the cyclic (each whole on one processor) and fiber 0 lies across the
-cut."""
+cut. With stop: the cyclic box in uniform flow u = (0.5, 0, 0) with fiber 0
+only, moved to x = 1.2: it reaches the cyclic while across the cut (a run
+that must stop with a message)."""
 import sys
 
 import numpy as np
@@ -23,9 +25,14 @@ sys.path.insert(0, sys.argv[2])
 from fiberCases import makeCase, cloudDict, straight
 
 case = sys.argv[1]
-cyclic = len(sys.argv) > 3 and sys.argv[3] == "cyclic"
-if cyclic:
-    fibers = [straight((-0.45, -0.15, -0.05), (1, 0.3, 0.1), 1.0, 4),
+variant = sys.argv[3] if len(sys.argv) > 3 else ""
+flow = "flow simpleShear; shearRate 1; nu 1;"
+if variant == "stop":
+    fibers = [straight((1.2, -0.15, -0.05), (1, 0.3, 0.1), 0.6, 4)]
+    flow = "flow uniform; U (0.5 0 0); nu 1;"
+if variant in ("cyclic", "stop"):
+    fibers = fibers if variant == "stop" else [
+              straight((-0.45, -0.15, -0.05), (1, 0.3, 0.1), 1.0, 4),
               straight((1.5, 0.6, 0.1), (1, 0.2, 0), 0.4, 4),
               straight((-1.9, -0.6, -0.1), (1, -0.2, 0), 0.4, 4),
               straight((0.2, 0.9, 0.2), (0.3, -1, 0.2), 0.4, 4)]
@@ -40,7 +47,7 @@ else:
               straight((1.4, 0.05, 0.0), (0.3, 1, 0.2), 0.4, 4)]
     patches = {"sides": ("patch", ["xmin", "xmax", "ymin", "ymax", "zmin", "zmax"])}
     n = "(2 1 1)"
-cloud = cloudDict("flow simpleShear; shearRate 1; nu 1;",
+cloud = cloudDict(flow,
                   material="rho 1; E 1e4; sigmaU 1e9;")
 makeCase(case, (-2, -1, -0.5), (2, 1, 0.5), (16, 8, 4), patches,
          fibers, 0.05, cloud, endTime=4.0, deltaT=0.01, writeInterval=100,
