@@ -117,6 +117,45 @@ namespace
         return s;
     }
 
+    //- Split the sorted segments by into the fibers whose segment 0 is
+    //  here (keep; first: fiber id -> index of its segment 0 in keep)
+    //  and the others (guests, packed into mine); the number of guests
+    template<class Ref>
+    label splitGuests
+    (
+        const std::vector<Ref>& by,
+        DynamicList<scalar>& mine,
+        std::vector<Ref>& keep,
+        Map<label>& first,
+        std::vector<fiberSegment*>& guests
+    )
+    {
+        keep.reserve(by.size());
+        label nSent = 0;
+        forEachChain
+        (
+            by,
+            [](const Ref& r) { return r.fiberId; },
+            [&](const label fiberId, const label b, const label e)
+            {
+                if (by[b].index != 0)
+                {
+                    for (label j = b; j < e; ++j)
+                    {
+                        const fiberSegment& s = *by[j].s;
+                        packSegment(mine, s, s.position(), s.cell());
+                        guests.push_back(by[j].s);
+                        ++nSent;
+                    }
+                    return;
+                }
+                first.insert(fiberId, label(keep.size()));
+                keep.insert(keep.end(), by.begin() + b, by.begin() + e);
+            }
+        );
+        return nSent;
+    }
+
     //- Send out[proc] to every other processor, receive theirs into in
     void swapLists
     (
@@ -270,30 +309,8 @@ void Foam::fiberStraddle::exchange(Cloud<fiberSegment>& cloud)
     // to every other processor; the owner takes them
     DynamicList<scalar> mine;
     std::vector<fiberChainMap::segmentRef> keep;
-    keep.reserve(by.size());
     Map<label> first;
-    label nSent = 0;
-    forEachChain
-    (
-        by,
-        [](const fiberChainMap::segmentRef& r) { return r.fiberId; },
-        [&](const label fiberId, const label b, const label e)
-        {
-            if (by[b].index != 0)
-            {
-                for (label j = b; j < e; ++j)
-                {
-                    const fiberSegment& s = *by[j].s;
-                    packSegment(mine, s, s.position(), s.cell());
-                    guests_.push_back(by[j].s);
-                    ++nSent;
-                }
-                return;
-            }
-            first.insert(fiberId, label(keep.size()));
-            keep.insert(keep.end(), by.begin() + b, by.begin() + e);
-        }
-    );
+    label nSent = splitGuests(by, mine, keep, first, guests_);
     List<DynamicList<scalar>> out(Pstream::nProcs(), mine);
     out[me].clear();
     List<scalarList> in;
