@@ -100,6 +100,7 @@ namespace
         const Cloud<fiberSegment>& cloud,
         const dictionary& properties,
         const bool across,
+        const string& why,
         label& maxId,
         label& nAcross
     )
@@ -157,12 +158,9 @@ namespace
                     << bad[i + 1] << " and " << bad[i + 2];
             }
             FatalIOError
-                << nl << "Fibers across processors run on the persistent data"
-                << " path of a 3-D mesh only (docs/parallel.md); this run takes"
-                << " the particle path (a 2-D mesh, or dataPath particles):"
-                << " decompose so that no fiber is cut (method simple or"
-                << " hierarchical, with the cuts between the fibers), or run"
-                << " serially" << exit(FatalIOError);
+                << nl << why.c_str() << ": decompose so that no fiber is cut"
+                << " (method simple or hierarchical, with the cuts between the"
+                << " fibers), or run serially" << exit(FatalIOError);
         }
         return nSeg;
     }
@@ -206,11 +204,32 @@ Foam::label Foam::fiberParallel::start
             << exit(FatalIOError);
     }
 
+    // Fibers across processors: the owner samples the whole flow (an
+    // analytic flow, a frozen or timeSeries flow case read whole); the live
+    // provider holds the solver's fields of this processor's mesh only
+    const word model
+    (
+        properties.isDict("flowProvider")
+      ? properties.subDict("flowProvider").getOrDefault<word>("model", "")
+      : word::null
+    );
+    const bool live = model == "live";
+    const string why
+    (
+        live
+      ? "The live flow provider (the function object in a parallel solver)"
+        " samples the solver's fields on each processor's own mesh, so a"
+        " fiber across processors cannot be sampled by its owner (not built:"
+        " docs/parallel.md)"
+      : "Fibers across processors run on the persistent data path of a 3-D"
+        " mesh only (docs/parallel.md); this run takes the particle path (a"
+        " 2-D mesh, or dataPath particles)"
+    );
     label maxId = -1;
     label nAcross = 0;
     const labelList nSeg
     (
-        checkWhole(cloud, properties, across, maxId, nAcross)
+        checkWhole(cloud, properties, across && !live, why, maxId, nAcross)
     );
     Info<< "fiberCloud " << name << ": parallel run on "
         << Pstream::nProcs() << " processors, segments per processor "

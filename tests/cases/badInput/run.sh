@@ -271,9 +271,11 @@ bad  wallNotDict         'wallWith wallPatches' \
      'Keyword wall' 'is not a dictionary' 'wallPatches'
 
 # the function object
-# (fiber 0 moved onto the cut at x = 1 mm of the decomposition: it stops)
+# (fiber 0 moved onto the cut at x = 1 mm of the decomposition: the live
+# provider samples each processor's own mesh, so it stops; docs/parallel.md)
 bad  functionObjectParallel -b fo 'awk -F, -v OFS=, "\$1 == \"0\" { \$2 += 0.0003 } 1" constant/fibers.csv >f.csv; mv f.csv constant/fibers.csv; fiberSeed >log.fiberSeed 2>&1; decomposePar >log.decomposePar 2>&1; run="mpirun --oversubscribe -np 2 pimpleFoam -parallel"' \
-     'segments on more than one processor' 'fiber 0 on processors 0 and 1' 'run serially'
+     'segments on more than one processor' 'fiber 0 on processors 0 and 1' \
+     "The live flow provider .* on each processor's own mesh" 'run serially'
 # (pimpleFoam itself stops on the NaN by SIGFPE in its Courant number before
 # the function objects start; without the trap the live provider names it)
 bad  liveNaNU -b fo '"$PYTHON" "$setup" flow nanU --pimple --format binary --nan 0:3; cp nanU/0/U 0/U; rm -r nanU; run="env FOAM_SIGFPE=false pimpleFoam"' \

@@ -8,10 +8,12 @@
 #   is byte-identical (each fiber's arithmetic is the serial one: it is
 #   solved on one processor from the same particles and flow samples);
 # - a restart of the parallel run from 2.5 s gives the same cloud at 5 s;
-# - a fiber cut by the decomposition stops at the start, naming the fiber
-#   and both processors; a fiber carried (0.25 m/s) onto the cut stops when
-#   its front segment reaches the processor face, naming fiber, segment,
-#   patch and processors (fibers across processors are not built yet).
+# - this case is 2-D (one cell thick), so the particle path: there a fiber
+#   cut by the decomposition stops at the start, naming the fiber and both
+#   processors, and a fiber carried (0.25 m/s) onto the cut stops when its
+#   front segment reaches the processor face, naming fiber, segment, patch
+#   and processors (fibers across processors run on the persistent path of
+#   a 3-D mesh: tests/cases/parallelStraddle).
 . "$(dirname "$0")/../caseFunctions.sh" "$1"
 
 requireTools blockMesh simpleFoam foamDictionary fiberSeed fiberFoam decomposePar \

@@ -2,8 +2,8 @@
 # fiberFoam -parallel (mpirun, 2 ranks) with contacts stops at the start with
 # an explicit message (contacts across processors need halo segments, not
 # built yet: docs/parallel.md), exit status non-zero, before the time loop.
-# (A fiber cut by the decomposition or carried onto a processor face:
-# tests/cases/parallelJefferyOrbit.)
+# (Fibers across processors: tests/cases/parallelStraddle runs them on a 3-D
+# mesh; on a 2-D mesh they stop: tests/cases/parallelJefferyOrbit.)
 # A rotational cyclic pair (a 90 degree sector) runs (the chains are unwrapped
 # by rigid transforms, see tests/cases/rotationalCyclic), but not with the
 # contact model (no neighbour search across it: a message); a cyclicAMI pair
