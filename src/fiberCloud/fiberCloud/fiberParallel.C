@@ -307,11 +307,13 @@ void Foam::fiberParallel::checkProcessorFace
         << " its centre " << c << " moves from processor "
         << Pstream::myProcNo() << " across the processor patch "
         << pp.name() << " into processor " << pp.neighbProcNo() << "." << nl
-        << "On the particle path (a 2-D mesh, or dataPath particles) a fiber"
-        << " across processors is not built (docs/parallel.md; the"
-        << " persistent path of a 3-D mesh runs it). Decompose so that each"
-        << " fiber stays within one processor for the whole run, or run"
-        << " serially" << exit(FatalError);
+        << "A segment tracked across a processor patch is not built: on the"
+        << " particle path (a 2-D mesh, or dataPath particles), or through a"
+        << " processorCyclic patch (a cyclic pair cut by the decomposition);"
+        << " the persistent path of a 3-D mesh runs fibers across processor"
+        << " cuts (docs/parallel.md). Decompose so that each fiber stays"
+        << " within one processor for the whole run (and each cyclic pair"
+        << " within one processor), or run serially" << exit(FatalError);
 }
 
 

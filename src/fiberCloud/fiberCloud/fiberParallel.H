@@ -6,14 +6,14 @@ Namespace
     Foam::fiberParallel
 
 Description
-    The cloud's parallel run on OpenFOAM's decomposition (docs/parallel.md),
-    first stage: every fiber lies wholly on one processor (the one that
-    holds its segments), which assembles and solves it exactly as in
-    serial. What a fiber's step needs from another processor is not
-    exchanged yet, so whatever would need it stops the run with a
-    FatalError naming the fiber, the processors and the time:
-      - a fiber with segments on more than one processor at the start
-        (decomposePar cut it), checked once (start);
+    The cloud's parallel run on OpenFOAM's decomposition (docs/parallel.md).
+    Each fiber is solved by one processor exactly as in serial; fibers
+    across processor cuts (on the persistent data path of a 3-D mesh) are
+    fiberStraddle's (fiberStraddle.H). Whatever is not built stops the run
+    with a FatalError naming the fiber, the processors and the time:
+      - a fiber with segments on more than one processor at the start on
+        the particle path (a 2-D mesh, dataPath particles) or with the live
+        provider, checked once (start);
       - a segment whose tracking reaches a processor face in scatter (it
         would enter the neighbour's cells: checkProcessorFace);
       - a flow sample of a fiber outside its processor's flow mesh
@@ -76,8 +76,10 @@ label start
 void checkFlowCase(const dictionary& properties, const fvMesh& mesh);
 
 //- Scatter: a segment s that stopped on a boundary face short of its
-//  centre c. On a processor face: stop (it would enter the neighbour's
-//  cells; fibers across processors are not built)
+//  centre c. On a processor face: stop (a particle tracked into the
+//  neighbour's cells: the particle path of a 2-D mesh, or a processorCyclic;
+//  on the persistent path fiberStraddle moves fibers across processor cuts
+//  without tracking their particles)
 void checkProcessorFace
 (
     const fiberSegment& s,
