@@ -14,6 +14,8 @@
 #   round-off of the sums over processors);
 # - cyclic: x periodic, cut at y = 0; three fibers cross the cyclic (each on
 #   one processor), one lies across the cut: equal to serial;
+# - frozen: the plain case's fibers 0-2 in the same shear read from a frozen
+#   flow case (cellPoint), which every processor reads whole: equal to serial;
 # - stop: a fiber across the cut that meets the cyclic stops with a message.
 . "$(dirname "$0")/../caseFunctions.sh" "$1"
 
@@ -139,6 +141,19 @@ setupCase cyclic
 ) || fail "parallel cyclic run"
 "$PYTHON" "$compare" --abs coordinates=1e-14 cyclic/serial cyclic/par 1 2 3 4 \
     || fail "parallel cyclic cloud differs from serial"
+
+setupCase frozen
+(cd frozen/flow && runStep blockMesh) || fail "the frozen flow case"
+(cd frozen/serial && runStep fiberFoam) || fail "serial frozen run"
+(
+    cd frozen/par || exit 1
+    par fiberFoam fiberFoam || { tail -30 log.fiberFoam 1>&2; fail "mpirun fiberFoam -parallel (frozen)"; }
+    grep -q "not the fiber case's mesh (octree search)" log.fiberFoam \
+        || fail "the parallel run did not read the flow case whole"
+    runStep reconstructPar
+) || fail "parallel frozen run"
+"$PYTHON" "$compare" --abs coordinates=1e-14 frozen/serial frozen/par 1 2 3 4 \
+    || fail "parallel frozen cloud differs from serial"
 
 setupCase stop
 (

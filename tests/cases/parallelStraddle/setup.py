@@ -16,7 +16,11 @@ cyclic pair and the cut is at y = 0 (simple (1 2 1)): fibers 1 and 2 then
 cross the cyclic (each whole on one processor) and fiber 0 lies across the
 cut. With stop: the cyclic box in uniform flow u = (0.5, 0, 0) with fiber 0
 only, moved to x = 1.2: it reaches the cyclic while across the cut (a run
-that must stop with a message)."""
+that must stop with a message). With frozen: the plain case with the flow
+read from a frozen flow case <case>/../flow (the same mesh, U = (y, 0, 0)
+at the cell centres, cellPoint; fibers 0-2): every processor reads it
+whole."""
+import os
 import sys
 
 import numpy as np
@@ -49,7 +53,33 @@ else:
     n = "(2 1 1)"
 cloud = cloudDict(flow,
                   material="rho 1; E 1e4; sigmaU 1e9;")
-makeCase(case, (-2, -1, -0.5), (2, 1, 0.5), (16, 8, 4), patches,
+lo, hi, cells = (-2, -1, -0.5), (2, 1, 0.5), (16, 8, 4)
+if variant == "frozen":
+    # (without fiber 3: a sample beyond the outlet stops a parallel run,
+    # stage 1's rule for a sample outside a processor's flow mesh)
+    fibers = fibers[:3]
+    cloud = cloud.replace(
+        "flowProvider { model analytic; analyticCoeffs { " + flow + " } }",
+        'flowProvider { model frozen; frozenCoeffs { case "../flow";'
+        " time latestTime; interpolation cellPoint; } }")
+    flowCase = os.path.join(os.path.dirname(os.path.abspath(case)), "flow")
+    makeCase(flowCase, lo, hi, cells, patches, [], 0.05, cloud, 1, 1, 1)
+    with open(f"{flowCase}/constant/transportProperties", "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class dictionary;"
+                " object transportProperties; }\ntransportModel Newtonian;\n"
+                "nu 1;\n")
+    os.makedirs(f"{flowCase}/0", exist_ok=True)
+    with open(f"{flowCase}/0/U", "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class volVectorField;"
+                " object U; }\ndimensions [0 1 -1 0 0 0 0];\n"
+                f"internalField nonuniform List<vector>\n{np.prod(cells)}\n(\n")
+        dy = (hi[1] - lo[1]) / cells[1]
+        for k in range(cells[2]):
+            for j in range(cells[1]):
+                y = lo[1] + (j + 0.5) * dy
+                f.write(f"({y!r} 0 0)\n" * cells[0])
+        f.write(");\nboundaryField { sides { type zeroGradient; } }\n")
+makeCase(case, lo, hi, cells, patches,
          fibers, 0.05, cloud, endTime=4.0, deltaT=0.01, writeInterval=100,
          logInterval=100)
 with open(f"{case}/system/decomposeParDict", "w") as f:
