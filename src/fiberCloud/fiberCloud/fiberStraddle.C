@@ -494,7 +494,11 @@ void Foam::fiberStraddle::sync()
     for (int f = 0; f < all.nFibers(); ++f)
     {
         const int k0 = all.segBegin(f);
-        if (all.nSegments(f) == 0 || holderProc_[k0] < 0)
+        if
+        (
+            all.nSegments(f) == 0 || k0 >= int(holderProc_.size())
+         || holderProc_[k0] < 0
+        )
         {
             continue;
         }
