@@ -65,6 +65,12 @@ Description
     for bit. dataPath particles (and a 2-D mesh) gathers and tracks every
     fiber every step.
 
+    In a parallel run on the persistent path, fibers across processor cuts
+    are fiberStraddle's (its hooks here are marked "parallel hook
+    (fiberStraddle.H)"): the owner gathers them with proxies of the other
+    processors' segments, scatter defers them to one exchange, syncs make
+    their particles on the processors holding them.
+
 SourceFiles
     fiberChainMap.C
 
