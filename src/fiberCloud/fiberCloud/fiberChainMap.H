@@ -65,6 +65,12 @@ Description
     for bit. dataPath particles (and a 2-D mesh) gathers and tracks every
     fiber every step.
 
+    In a parallel run on the persistent path, fibers across processor cuts
+    are fiberStraddle's (its hooks here are marked "parallel hook
+    (fiberStraddle.H)"): the owner gathers them with proxies of the other
+    processors' segments, scatter defers them to one exchange, syncs make
+    their particles on the processors holding them.
+
 SourceFiles
     fiberChainMap.C
 
@@ -80,6 +86,7 @@ SourceFiles
 #include "fiberCrossingRecords.H"
 #include "state/FiberSet.H"
 #include "geometry/PlanarMode.H"
+#include <memory>
 #include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -87,12 +94,17 @@ SourceFiles
 namespace Foam
 {
 
+class fiberStraddle;
+
 /*---------------------------------------------------------------------------*\
                         Class fiberChainMap Declaration
 \*---------------------------------------------------------------------------*/
 
 class fiberChainMap
 {
+    // parallel hook (fiberStraddle.H): fibers across processors
+    friend class fiberStraddle;
+
     // Private data
 
         const fvMesh& mesh_;
@@ -197,6 +209,10 @@ class fiberChainMap
             std::vector<double> lengths_;
             std::vector<label> newCells_;
 
+        //- Parallel run on the persistent path: fibers across processors
+        //  (parallel hook, fiberStraddle.H); null otherwise
+        std::unique_ptr<fiberStraddle> straddle_;
+
 
     // Private Member Functions
 
@@ -300,6 +316,17 @@ class fiberChainMap
             const label nextFiberId
         );
 
+        //- Scatter: fiber f on the particle path (moved, parked, removed at
+        //  outlets: added to removed)
+        void moveOrRemove
+        (
+            const Vector<label>& D,
+            const int f,
+            std::vector<fiberSegment*>& removed,
+            label& nRemoved,
+            scalar& lengthOut
+        );
+
         //- Scatter: the outlet exit of fiber f (its N particles from
         //  segment k0 parked on the outlet faces) into exits_
         void recordExit(const int f, const int k0, const int N);
@@ -311,6 +338,9 @@ public:
 
         //- persistent: dataPath persistent (ignored on a 2-D mesh)
         fiberChainMap(const fvMesh& mesh, const bool persistent = false);
+
+    //- Destructor
+    ~fiberChainMap();
 
 
     // Member Functions

@@ -99,7 +99,10 @@ namespace
     (
         const Cloud<fiberSegment>& cloud,
         const dictionary& properties,
-        label& maxId
+        const bool across,
+        const string& why,
+        label& maxId,
+        label& nAcross
     )
     {
         // Every fiber on one processor: the ids of each, compared on the
@@ -141,7 +144,8 @@ namespace
         }
         Pstream::scatter(bad);
         Pstream::scatter(nBad);
-        if (nBad)
+        nAcross = nBad;
+        if (nBad && !across)
         {
             FatalIOErrorInFunction(properties)
                 << "Cloud " << cloud.name() << " at time "
@@ -154,10 +158,9 @@ namespace
                     << bad[i + 1] << " and " << bad[i + 2];
             }
             FatalIOError
-                << nl << "In this build every fiber lies on one processor, which"
-                << " solves it (docs/parallel.md): decompose so that no fiber is"
-                << " cut (method simple or hierarchical, with the cuts between"
-                << " the fibers), or run serially" << exit(FatalIOError);
+                << nl << why.c_str() << ": decompose so that no fiber is cut"
+                << " (method simple or hierarchical, with the cuts between the"
+                << " fibers), or run serially" << exit(FatalIOError);
         }
         return nSeg;
     }
@@ -171,7 +174,8 @@ Foam::label Foam::fiberParallel::start
     const Cloud<fiberSegment>& cloud,
     const dictionary& properties,
     const bool contacts,
-    const label nextFiberId
+    const label nextFiberId,
+    const bool across
 )
 {
     if (!Pstream::parRun())
@@ -200,13 +204,46 @@ Foam::label Foam::fiberParallel::start
             << exit(FatalIOError);
     }
 
+    // Fibers across processors: the owner samples the whole flow (an
+    // analytic flow, a frozen or timeSeries flow case read whole); the live
+    // provider holds the solver's fields of this processor's mesh only
+    const word model
+    (
+        properties.isDict("flowProvider")
+      ? properties.subDict("flowProvider").getOrDefault<word>("model", "")
+      : word::null
+    );
+    const bool live = model == "live";
+    const string why
+    (
+        live
+      ? "The live flow provider (the function object in a parallel solver)"
+        " samples the solver's fields on each processor's own mesh, so a"
+        " fiber across processors cannot be sampled by its owner (not built:"
+        " docs/parallel.md)"
+      : "Fibers across processors run on the persistent data path of a 3-D"
+        " mesh only (docs/parallel.md); this run takes the particle path (a"
+        " 2-D mesh, or dataPath particles)"
+    );
     label maxId = -1;
-    const labelList nSeg(checkWhole(cloud, properties, maxId));
+    label nAcross = 0;
+    const labelList nSeg
+    (
+        checkWhole(cloud, properties, across && !live, why, maxId, nAcross)
+    );
     Info<< "fiberCloud " << name << ": parallel run on "
         << Pstream::nProcs() << " processors, segments per processor "
-        << flatOutput(nSeg) << ", every fiber on one processor (each"
-        << " solves its own fibers as in serial; docs/parallel.md)" << nl
-        << endl;
+        << flatOutput(nSeg) << ", ";
+    if (nAcross)
+    {
+        Info<< nAcross << " fibers across processors (each solved by the"
+            << " processor of its segment 0; docs/parallel.md)" << nl << endl;
+    }
+    else
+    {
+        Info<< "every fiber on one processor (each solves its own fibers as"
+            << " in serial; docs/parallel.md)" << nl << endl;
+    }
     return returnReduce(max(maxId + 1, nextFiberId), maxOp<label>());
 }
 
@@ -270,10 +307,13 @@ void Foam::fiberParallel::checkProcessorFace
         << " its centre " << c << " moves from processor "
         << Pstream::myProcNo() << " across the processor patch "
         << pp.name() << " into processor " << pp.neighbProcNo() << "." << nl
-        << "A fiber across processors is not built yet (its segments"
-        << " would have to be solved together: docs/parallel.md). Decompose"
-        << " so that each fiber stays within one processor for the whole"
-        << " run, or run serially" << exit(FatalError);
+        << "A segment tracked across a processor patch is not built: on the"
+        << " particle path (a 2-D mesh, or dataPath particles), or through a"
+        << " processorCyclic patch (a cyclic pair cut by the decomposition);"
+        << " the persistent path of a 3-D mesh runs fibers across processor"
+        << " cuts (docs/parallel.md). Decompose so that each fiber stays"
+        << " within one processor for the whole run (and each cyclic pair"
+        << " within one processor), or run serially" << exit(FatalError);
 }
 
 
