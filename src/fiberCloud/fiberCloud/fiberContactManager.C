@@ -10,6 +10,10 @@
 #include "wallModel.H"
 #include "neighbour/SplitFamily.H"
 #include <map>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -30,7 +34,12 @@ Foam::fiberContactManager::fiberContactManager
     nWallContacts_(0),
     maxLoad_(0),
     reportedLoad_(0),
-    nExcluded_(1)
+    nExcluded_(1),
+    cutoff_(0),
+    aMax_(0),
+    lMax_(0),
+    nSteps_(0),
+    dumpInterval_(0)
 {}
 
 
@@ -96,6 +105,104 @@ fiberCore::PeriodicBox Foam::fiberContactManager::periodicBox
 }
 
 
+Foam::scalar Foam::fiberContactManager::autoSkin
+(
+    const fiberCore::FiberSet& all,
+    const scalar dt
+) const
+{
+    // The largest end displacement of one step at the last step's rates
+    scalar u2 = 0;
+    for (std::size_t k = 0; k < segments_.size() && k < all.v.size(); ++k)
+    {
+        const fiberCore::Segment& s = segments_[k];
+        const fiberCore::Vector3 v1 = all.v[k] + all.w[k].cross(s.l*s.p);
+        u2 = max(u2, scalar(max(all.v[k].squaredNorm(), v1.squaredNorm())));
+    }
+    const scalar sMax = min
+    (
+        lMax_,
+        scalar(fiberCore::VerletList::largestSkin(cutoff_, lMax_, box_))
+    );
+    return fiberCore::VerletList::optimalSkin
+    (
+        cutoff_, dt*std::sqrt(u2), contact_.skinCostRatio(), 0.1*aMax_,
+        sMax
+    );
+}
+
+
+void Foam::fiberContactManager::readTestHooks()
+{
+    const char* dump = std::getenv("FIBERFOAM_NEIGHBOUR_DUMP");
+    if (dump && *dump)
+    {
+        std::istringstream is(dump);
+        long n = 0;
+        is >> n >> dumpDir_;
+        if (n < 1 || dumpDir_.empty())
+        {
+            FatalErrorInFunction
+                << "FIBERFOAM_NEIGHBOUR_DUMP=\"" << dump << "\": expected"
+                << " \"<interval> <directory>\"" << exit(FatalError);
+        }
+        dumpInterval_ = label(n);
+        mkDir(fileName(dumpDir_));
+        Info<< "fiberCloud " << cloudName_ << ": test hook: neighbour pairs"
+            << " written every " << dumpInterval_ << " steps to "
+            << dumpDir_ << endl;
+    }
+    const char* freeze = std::getenv("FIBERFOAM_NEIGHBOUR_FREEZE");
+    if (freeze && std::string(freeze) == "1")
+    {
+        verlet_->freeze(true);
+        WarningInFunction
+            << "Cloud " << cloudName_ << ": test hook"
+            << " FIBERFOAM_NEIGHBOUR_FREEZE=1: the neighbour list is never"
+            << " rebuilt after its first build; contacts WILL be missed"
+            << endl;
+    }
+}
+
+
+void Foam::fiberContactManager::dumpNeighbours(const bool rebuilt) const
+{
+    std::ostringstream name;
+    name << dumpDir_ << "/step" << std::setw(6) << std::setfill('0')
+        << nSteps_ << (Pstream::parRun() ? ".p" + std::to_string(Pstream::myProcNo()) : "")
+        << ".dat";
+    std::ofstream os(name.str());
+    os << std::setprecision(17);
+    os << "# step " << nSteps_ << " rebuilt " << int(rebuilt) << " builds "
+        << verlet_->nBuilds() << " wraps " << verlet_->nWraps()
+        << " skin " << verlet_->skin() << " cutoff " << cutoff_
+        << " nExcluded " << nExcluded_ << nl;
+    os << "# box";
+    for (int d = 0; d < 3; ++d)
+    {
+        os << ' ' << int(box_.periodic[d]) << ' ' << box_.length[d];
+    }
+    os << nl << "# segments " << segments_.size()
+        << ": fiber index x0 y0 z0 x1 y1 z1" << nl;
+    for (std::size_t k = 0; k < segments_.size(); ++k)
+    {
+        const fiberCore::Segment& s = segments_[k];
+        const fiberCore::Vector3 e = s.end();
+        os << ids_[k].fiber << ' ' << ids_[k].index << ' ' << s.x0[0] << ' '
+            << s.x0[1] << ' ' << s.x0[2] << ' ' << e[0] << ' ' << e[1] << ' '
+            << e[2] << nl;
+    }
+    std::vector<fiberCore::NeighbourPair> inCutoff;
+    verlet_->contactPairs(segments_, inCutoff);
+    os << "# pairs " << inCutoff.size() << ": i j shift" << nl;
+    for (const fiberCore::NeighbourPair& p : inCutoff)
+    {
+        os << p.i << ' ' << p.j << ' ' << p.shift[0] << ' ' << p.shift[1]
+            << ' ' << p.shift[2] << nl;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::fiberContactManager::start
@@ -147,6 +254,9 @@ void Foam::fiberContactManager::start
 
     box_ = periodicBox(shifts, rotational);
     nExcluded_ = nEx;
+    cutoff_ = cutoff;
+    aMax_ = aMax;
+    lMax_ = lMax;
     try
     {
         verlet_.reset
@@ -161,13 +271,25 @@ void Foam::fiberContactManager::start
     }
     Info<< "fiberCloud " << cloudName_ << ": contact Aev " << par.ev.Aev
         << " N, Bev " << par.ev.Bev << ", cutoff " << par.ev.hCut
-        << " (axis distance " << cutoff << " m), skin "
-        << contact_.skin(aMax) << " m, nExcluded " << nEx << ", lRef "
+        << " (axis distance " << cutoff << " m), skin ";
+    if (contact_.skinAuto())
+    {
+        Info<< "auto (sqrt(2 beta c Delta), beta " << contact_.skinCostRatio()
+            << ", within " << 0.1*aMax << " .. "
+            << min(lMax, scalar(fiberCore::VerletList::largestSkin(cutoff, lMax, box_)))
+            << " m)";
+    }
+    else
+    {
+        Info<< contact_.skin(aMax) << " m";
+    }
+    Info<< ", nExcluded " << nEx << ", lRef "
         << lRef << " m, eta "
         << (contact_.etaGiven() > 0 ? contact_.etaGiven() : etaRef)
         << " Pa s; overlap at 10 Aev: "
         << par.ev.overlapUnderLoad(10*par.ev.Aev, aMax) << " m" << nl
         << endl;
+    readTestHooks();
 }
 
 
@@ -241,15 +363,25 @@ void Foam::fiberContactManager::computeLoads
               : fiberCore::SegmentId{int(all.id[f]), k - all.segBegin(f)};
         }
     }
+    bool rebuilt = false;
     try
     {
-        verlet_->update(segments_, ids_);
+        if (contact_.skinAuto())
+        {
+            verlet_->setSkin(autoSkin(all, dt));
+        }
+        rebuilt = verlet_->update(segments_, ids_);
     }
     catch (const std::exception& e)
     {
         FatalErrorInFunction
             << "Cloud " << cloudName_ << ": " << e.what() << exit(FatalError);
     }
+    if (dumpInterval_ > 0 && nSteps_ % dumpInterval_ == 0)
+    {
+        dumpNeighbours(rebuilt);
+    }
+    ++nSteps_;
 
     loads_.reset(all.nSegments());
     contact_.setStep(dt);

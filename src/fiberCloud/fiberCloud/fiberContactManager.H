@@ -23,8 +23,21 @@ Description
     updateFamilies, before each step's loads).
 
     The neighbour list is rebuilt on the first step and on the step after
-    every write (requestRebuild), as a restart from that write does: both
-    then sum the contact forces in the same order (bit-for-bit restarts).
+    every write (requestRebuild), as a restart from that write does (the
+    pairs are sorted by (i, j), so the summation order is the same for
+    any skin and build history). Fibers wrapping through a cyclic face
+    change their pairs' images without a rebuild (fiberCore::VerletList).
+    With skin auto (contactModel::skinAuto) the skin of each build is the
+    cost rule fiberCore::VerletList::optimalSkin for the step's largest
+    end displacement dt max(|v|, |v + w x l p|) (the last step's rates),
+    within 0.1 a .. min(l_max, what the periodic box allows).
+
+    Test hook (docs/core-contact.md section 10): the environment variable
+    FIBERFOAM_NEIGHBOUR_DUMP="<interval> <directory>" writes, every
+    interval-th step, the segments the list saw and the list's pairs
+    inside the cut-off, for a brute-force comparison
+    (tests/cases/neighbourCheck); FIBERFOAM_NEIGHBOUR_FREEZE=1 never
+    rebuilds after the first build (a stale list, for the negative check).
 
 SourceFiles
     fiberContactManager.C
@@ -96,6 +109,18 @@ class fiberContactManager
         fiberCore::PeriodicBox box_;
         int nExcluded_;
 
+        //- Axis cut-off distance, largest radius and segment length at the
+        //  start (skin auto's bounds)
+        scalar cutoff_;
+        scalar aMax_;
+        scalar lMax_;
+
+        //- Steps with loads so far, and the test hook's dump interval (0:
+        //  off) and directory
+        label nSteps_;
+        label dumpInterval_;
+        std::string dumpDir_;
+
 
     // Private Member Functions
 
@@ -105,6 +130,16 @@ class fiberContactManager
             const UList<periodicTransform>& shifts,
             const bool rotational
         ) const;
+
+        //- skin auto: the rule's skin for this step's dt
+        scalar autoSkin(const fiberCore::FiberSet& fibers, const scalar dt)
+            const;
+
+        //- Read the test hooks' environment variables
+        void readTestHooks();
+
+        //- Test hook: write the segments and the pairs inside the cut-off
+        void dumpNeighbours(const bool rebuilt) const;
 
 
 public:

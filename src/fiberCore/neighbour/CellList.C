@@ -29,6 +29,16 @@ fiberCore::CellList::CellList
 }
 
 
+void fiberCore::CellList::setRange(double range)
+{
+    if (!(range > 0.0))
+    {
+        throw std::invalid_argument("CellList: range must be > 0");
+    }
+    range_ = range;
+}
+
+
 void fiberCore::CellList::findPairs
 (
     const std::vector<Segment>& segments,
@@ -262,7 +272,9 @@ void fiberCore::CellList::findPairs
         }
     }
 
-    // Counting sort by i: the contact loop then walks the segments in order
+    // Counting sort by i, then by j within each i (few partners: an
+    // insertion sort): the contact loop walks the segments in order, and
+    // the order of the pairs is independent of the cell layout
     cellStart_.assign(N + 1, 0);
     for (const NeighbourPair& p : found_)
     {
@@ -276,5 +288,23 @@ void fiberCore::CellList::findPairs
     for (const NeighbourPair& p : found_)
     {
         out[cellStart_[p.i]++] = p;
+    }
+    std::size_t begin = 0;
+    for (std::size_t q = 1; q <= out.size(); ++q)
+    {
+        if (q == out.size() || out[q].i != out[begin].i)
+        {
+            for (std::size_t r = begin + 1; r < q; ++r)
+            {
+                const NeighbourPair p = out[r];
+                std::size_t t = r;
+                for (; t > begin && out[t - 1].j > p.j; --t)
+                {
+                    out[t] = out[t - 1];
+                }
+                out[t] = p;
+            }
+            begin = q;
+        }
     }
 }

@@ -13,7 +13,9 @@ Description
     axis-aligned boxes of the axes grown by range; narrow phase: exact
     closestPoints. Output: every pair i < j, not excluded (SegmentId), whose
     axis-axis distance (minimum periodic image) is < range, once, with its
-    image shift. O(N): a counting sort into cells and a bounded stencil.
+    image shift, sorted by (i, j): the order, and so the contact forces'
+    summation order, does not depend on the range or the cell layout.
+    O(N): a counting sort into cells and a bounded stencil.
 
     Periodic axes: cell edge L/n with n = floor(L/bin) >= 1; the stencil
     offsets -1, 0, +1 are wrapped and de-duplicated, so n = 1 or 2 cells per
@@ -54,6 +56,15 @@ public:
         const std::vector<SegmentId>& ids,
         std::vector<NeighbourPair>& out
     );
+
+    //- Change the search range [m] (> 0) for the next search
+    void setRange(double range);
+
+    //- Search range [m]
+    double range() const
+    {
+        return range_;
+    }
 
     //- Cells per axis of the last search
     const std::array<int, 3>& nCells() const

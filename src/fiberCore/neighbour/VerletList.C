@@ -6,6 +6,8 @@
 #include "neighbour/VerletList.H"
 #include "geometry/ClosestPoints.H"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 fiberCore::VerletList::VerletList
@@ -18,12 +20,137 @@ fiberCore::VerletList::VerletList
 :
     cutoff_(cutoff),
     skin_(skin),
+    nextSkin_(skin),
+    box_(box),
     cells_(cutoff + skin, box, nExcluded)
 {
     if (!(cutoff > 0.0) || !(skin > 0.0))
     {
         throw std::invalid_argument("VerletList: cutoff and skin must be > 0");
     }
+}
+
+
+void fiberCore::VerletList::setSkin(double skin)
+{
+    if (!(skin > 0.0))
+    {
+        throw std::invalid_argument("VerletList: skin must be > 0");
+    }
+    nextSkin_ = skin;
+}
+
+
+double fiberCore::VerletList::optimalSkin
+(
+    double cutoff,
+    double displacementPerStep,
+    double beta,
+    double sMin,
+    double sMax
+)
+{
+    const double s = std::sqrt(2.0*beta*cutoff*std::max(0.0, displacementPerStep));
+    return std::max(std::min(s, sMax), std::min(sMin, sMax));
+}
+
+
+double fiberCore::VerletList::largestSkin
+(
+    double cutoff,
+    double lMax,
+    const PeriodicBox& box
+)
+{
+    double s = HUGE_VAL;
+    for (int d = 0; d < 3; ++d)
+    {
+        if (box.periodic[d])
+        {
+            s = std::min(s, 0.5*box.length[d]/1.01 - lMax - cutoff);
+        }
+    }
+    return s;
+}
+
+
+bool fiberCore::VerletList::unwrap(const std::vector<Segment>& segments)
+{
+    const std::size_t N = segments.size();
+    const double limit2 = 0.25*skin_*skin_;
+    const bool periodic =
+        box_.periodic[0] || box_.periodic[1] || box_.periodic[2];
+    if (periodic)
+    {
+        wrap_.assign(N, std::array<int, 3>{{0, 0, 0}});
+    }
+    long nWrapped = 0;
+    for (std::size_t k = 0; k < N; ++k)
+    {
+        Vector3 d0 = segments[k].x0 - ref0_[k];
+        Vector3 d1 = segments[k].end() - ref1_[k];
+        if (periodic)
+        {
+            // Whole box lengths are a wrap, not a motion (exact below L/2)
+            bool wrapped = false;
+            for (int a = 0; a < 3; ++a)
+            {
+                if (box_.periodic[a])
+                {
+                    const long n = std::lround(d0[a]/box_.length[a]);
+                    if (n != 0)
+                    {
+                        const double D = static_cast<double>(n)*box_.length[a];
+                        d0[a] -= D;
+                        d1[a] -= D;
+                        wrap_[k][a] = static_cast<int>(n);
+                        wrapped = true;
+                    }
+                }
+            }
+            nWrapped += wrapped;
+        }
+        if (d0.squaredNorm() > limit2 || d1.squaredNorm() > limit2)
+        {
+            return false;
+        }
+    }
+    if (nWrapped == 0)
+    {
+        return true;
+    }
+
+    // Move the wrapped references with their segments, and the pairs'
+    // images: segment j + shift stays next to segment i
+    for (std::size_t k = 0; k < N; ++k)
+    {
+        const std::array<int, 3>& n = wrap_[k];
+        for (int a = 0; a < 3; ++a)
+        {
+            if (n[a] != 0)
+            {
+                const double D = static_cast<double>(n[a])*box_.length[a];
+                ref0_[k][a] += D;
+                ref1_[k][a] += D;
+            }
+        }
+    }
+    for (NeighbourPair& pr : pairs_)
+    {
+        const std::array<int, 3>& ni = wrap_[pr.i];
+        const std::array<int, 3>& nj = wrap_[pr.j];
+        for (int a = 0; a < 3; ++a)
+        {
+            if (ni[a] != nj[a])
+            {
+                const long m =
+                    std::lround(pr.shift[a]/box_.length[a]) + ni[a] - nj[a];
+                pr.shift[a] = box_.length[a]*static_cast<double>(m);
+            }
+        }
+    }
+    nWraps_ += nWrapped;
+    return true;
 }
 
 
@@ -35,22 +162,19 @@ bool fiberCore::VerletList::update
 {
     const std::size_t N = segments.size();
     bool rebuild = !valid_ || N != ref0_.size() || ids.size() != N;
-
-    // Largest end-point displacement since the build, squared
-    const double limit2 = 0.25*skin_*skin_;
     for (std::size_t k = 0; k < N && !rebuild; ++k)
     {
         rebuild =
-            (segments[k].x0 - ref0_[k]).squaredNorm() > limit2
-         || (segments[k].end() - ref1_[k]).squaredNorm() > limit2
-         || ids[k].fiber != refIds_[k].fiber
+            ids[k].fiber != refIds_[k].fiber
          || ids[k].index != refIds_[k].index;
     }
-    if (!rebuild)
+    if (!rebuild && (frozen_ || unwrap(segments)))
     {
         return false;
     }
 
+    skin_ = nextSkin_;
+    cells_.setRange(cutoff_ + skin_);
     cells_.findPairs(segments, ids, pairs_);
     ref0_.resize(N);
     ref1_.resize(N);

@@ -14,8 +14,22 @@ Description
     skin, and no pair outside cutoff + skin at the build can be closer than
     cutoff now: no contact is missed. A rebuild is also forced when the
     number of segments or any SegmentId changed (breakage) or after
-    requestRebuild(). A segment wrapped through a periodic face jumps by a
-    box length, which triggers the rebuild its new image shift needs.
+    requestRebuild().
+
+    Periodic wraps without a rebuild: a segment wrapped through a periodic
+    face jumps by whole box lengths n L. The displacement since the build
+    is taken modulo the box on each periodic axis (n = round(d/L): exact
+    while the true displacement is below L/2, which the skin/2 rebuild
+    and L > 2 (l_max + range) guarantee); the wrapped segment's reference
+    ends move by n L, and every listed pair with a wrapped member gets its
+    image shift changed by (n_i - n_j) L, as an integer number of box
+    lengths (bit for bit the shift a rebuild would find).
+
+    Skin: fixed at construction, or changed by setSkin() for the next
+    build; optimalSkin() is the cost rule of docs/core-contact.md section
+    10 (a rebuild every s/(2 Delta) steps against a list that grows with
+    cutoff + s). The pairs come sorted by (i, j), so the skin changes the
+    cost, never the contact forces.
 
 Usage
     VerletList list(par.ev.cutoffDistance(a, a, a), skin, box, 1);
@@ -60,6 +74,38 @@ public:
         const std::vector<SegmentId>& ids
     );
 
+    //- Skin [m] (> 0) of the next build (the current list keeps its own)
+    void setSkin(double skin);
+
+    //- Skin of the current list [m]
+    double skin() const
+    {
+        return skin_;
+    }
+
+    //- The skin that minimises the cost per step, docs/core-contact.md
+    //  section 10: s = sqrt(2 beta c Delta), clipped to [sMin, sMax].
+    //  cutoff c [m]; Delta: largest end displacement per step [m];
+    //  beta: cost of a build over that of one step's pass over a list of
+    //  range c, per segment (> 0)
+    static double optimalSkin
+    (
+        double cutoff,
+        double displacementPerStep,
+        double beta,
+        double sMin,
+        double sMax
+    );
+
+    //- The largest skin a periodic box allows: L > 2 (l_max + cutoff +
+    //  skin) on every periodic axis, with a 1 % margin (HUGE_VAL: none)
+    static double largestSkin
+    (
+        double cutoff,
+        double lMax,
+        const PeriodicBox& box
+    );
+
     //- Force a rebuild at the next update
     void requestRebuild()
     {
@@ -85,17 +131,41 @@ public:
         return nBuilds_;
     }
 
+    //- Segment wraps through a periodic face handled without a rebuild
+    long nWraps() const
+    {
+        return nWraps_;
+    }
+
+    //- Test hook, never for production runs: reuse the list whatever the
+    //  displacement (a stale list, to show that a brute-force check fails)
+    void freeze(bool on)
+    {
+        frozen_ = on;
+    }
+
 private:
+
+    //- Take the periodic wraps since the build out of the displacement;
+    //  false when some segment moved beyond skin/2 even so
+    bool unwrap(const std::vector<Segment>& segments);
 
     double cutoff_;
     double skin_;
+    double nextSkin_;
+    PeriodicBox box_;
     CellList cells_;
     bool valid_ = false;
+    bool frozen_ = false;
     int nBuilds_ = 0;
+    long nWraps_ = 0;
     std::vector<NeighbourPair> pairs_;
     std::vector<Vector3> ref0_;
     std::vector<Vector3> ref1_;
     std::vector<SegmentId> refIds_;
+
+    //- Workspace: box lengths each segment wrapped by in this update
+    std::vector<std::array<int, 3>> wrap_;
 };
 
 } // End namespace fiberCore

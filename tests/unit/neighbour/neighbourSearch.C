@@ -179,7 +179,8 @@ void moveRandomly
     Configuration& c,
     double stepSize,
     double stepAngle,
-    const PeriodicBox& box
+    const PeriodicBox& box,
+    bool wrapInto = true
 )
 {
     std::uniform_real_distribution<double> U(-1.0, 1.0);
@@ -197,7 +198,7 @@ void moveRandomly
         Vector3 wrap = Vector3::Zero();
         for (int d = 0; d < 3; ++d)
         {
-            if (box.periodic[d])
+            if (box.periodic[d] && wrapInto)
             {
                 wrap[d] = -box.length[d]*std::floor((pivot[d] + dx[d])/box.length[d]);
             }
@@ -266,4 +267,171 @@ TEST(verletList, rebuildsOnIdChange)
     list.requestRebuild();
     EXPECT_TRUE(list.update(c.segments, c.ids));
     EXPECT_EQ(list.nBuilds(), 3);
+}
+
+
+namespace
+{
+
+// The same random motion with and without wrapping into the box: the
+// contacts equal brute force in both frames at every step, and wrapping
+// adds no build (the wraps are taken out of the displacement)
+struct WrapRun
+{
+    int nBuilds;
+    long nWraps;
+    int nContacts;
+};
+
+WrapRun wrapSequence(const PeriodicBox& box, bool wrapInto, unsigned seed)
+{
+    std::mt19937 gen(seed);
+    Configuration c = randomFibers(gen, 60, 4, l, a, box.length);
+    VerletList list(cutoff, skin, box, 1);
+    std::vector<NeighbourPair> contacts;
+    int nContacts = 0;
+    for (int step = 0; step < 80; ++step)
+    {
+        list.update(c.segments, c.ids);
+        list.contactPairs(c.segments, contacts);
+        const std::set<PairKey> found = keys(contacts, box);
+        const std::set<PairKey> ref = bruteForcePairs(c.segments, c.ids, cutoff, box, 1);
+        EXPECT_EQ(found, ref) << "step " << step << (wrapInto ? " (wrapped)" : "");
+        nContacts += static_cast<int>(ref.size());
+        // A drift of skin/10 per step along (1, 0, 1) on top of the random
+        // steps: fibers cross the periodic faces of both axes often
+        moveRandomly(gen, c, skin/10.0, 0.003, box, false);
+        for (Segment& s : c.segments)
+        {
+            s.x0 += Vector3(0.1*skin, 0.0, 0.1*skin);
+        }
+        if (wrapInto)
+        {
+            std::size_t k = 0;
+            while (k < c.segments.size())
+            {
+                const int f = c.ids[k].fiber;
+                const Vector3 pivot = c.segments[k].x0;
+                Vector3 w = Vector3::Zero();
+                for (int d = 0; d < 3; ++d)
+                {
+                    if (box.periodic[d])
+                    {
+                        w[d] = -box.length[d]*std::floor(pivot[d]/box.length[d]);
+                    }
+                }
+                for (; k < c.segments.size() && c.ids[k].fiber == f; ++k)
+                {
+                    c.segments[k].x0 += w;
+                }
+            }
+        }
+    }
+    return WrapRun{list.nBuilds(), list.nWraps(), nContacts};
+}
+
+} // End anonymous namespace
+
+
+TEST(verletList, periodicWrapsNeedNoRebuild)
+{
+    const PeriodicBox box = makeBox(Vector3(6, 6, 6), true, false, true);
+    const WrapRun wrapped = wrapSequence(box, true, 21);
+    const WrapRun unwrapped = wrapSequence(box, false, 21);
+    // Fibers did cross (segments' wraps counted), the list was reused
+    EXPECT_GT(wrapped.nWraps, 40);
+    EXPECT_EQ(unwrapped.nWraps, 0);
+    EXPECT_GT(wrapped.nContacts, 5*80);
+    EXPECT_EQ(wrapped.nContacts, unwrapped.nContacts);
+    // The displacement modulo the box is the same in both frames up to
+    // rounding of the wrapped coordinates: the same builds
+    EXPECT_EQ(wrapped.nBuilds, unwrapped.nBuilds);
+    EXPECT_LT(wrapped.nBuilds, 40);
+}
+
+TEST(verletList, frozenListMissesContacts)
+{
+    // Negative control of the brute-force comparison: a list that is never
+    // rebuilt (test hook) misses contacts once the fibers have moved
+    const PeriodicBox box = makeBox(Vector3(6, 6, 6), true, true, true);
+    std::mt19937 gen(22);
+    Configuration c = randomFibers(gen, 60, 4, l, a, box.length);
+    VerletList list(cutoff, skin, box, 1);
+    list.update(c.segments, c.ids);
+    list.freeze(true);
+    std::vector<NeighbourPair> contacts;
+    int nMissed = 0;
+    for (int step = 0; step < 60; ++step)
+    {
+        moveRandomly(gen, c, skin/10.0, 0.003, box);
+        EXPECT_FALSE(list.update(c.segments, c.ids));
+        list.contactPairs(c.segments, contacts);
+        const std::set<PairKey> found = keys(contacts, box);
+        const std::set<PairKey> ref = bruteForcePairs(c.segments, c.ids, cutoff, box, 1);
+        for (const PairKey& k : ref)
+        {
+            nMissed += !found.count(k);
+        }
+    }
+    EXPECT_GT(nMissed, 10);
+    EXPECT_EQ(list.nBuilds(), 1);
+}
+
+TEST(verletList, pairOrderIndependentOfSkin)
+{
+    // Sorted by (i, j): the contact pairs, and so the force summation
+    // order, are the same sequence for any skin
+    const PeriodicBox box = makeBox(Vector3(6, 6, 6), true, false, true);
+    std::mt19937 gen(23);
+    const Configuration c = randomFibers(gen, 60, 4, l, a, box.length);
+    std::vector<std::vector<NeighbourPair>> lists;
+    for (const double s : {0.01, 0.1, 0.5})
+    {
+        VerletList list(cutoff, s, box, 1);
+        list.update(c.segments, c.ids);
+        for (std::size_t q = 1; q < list.pairs().size(); ++q)
+        {
+            const NeighbourPair& p = list.pairs()[q - 1];
+            const NeighbourPair& r = list.pairs()[q];
+            EXPECT_TRUE(p.i < r.i || (p.i == r.i && p.j < r.j));
+        }
+        lists.emplace_back();
+        list.contactPairs(c.segments, lists.back());
+    }
+    ASSERT_GT(lists[0].size(), 10u);
+    for (std::size_t m = 1; m < lists.size(); ++m)
+    {
+        ASSERT_EQ(lists[m].size(), lists[0].size());
+        for (std::size_t q = 0; q < lists[0].size(); ++q)
+        {
+            EXPECT_EQ(lists[m][q].i, lists[0][q].i);
+            EXPECT_EQ(lists[m][q].j, lists[0][q].j);
+            EXPECT_EQ(lists[m][q].shift, lists[0][q].shift);
+        }
+    }
+}
+
+TEST(verletList, skinRule)
+{
+    // s = sqrt(2 beta c Delta) within [sMin, sMax]
+    EXPECT_DOUBLE_EQ(VerletList::optimalSkin(0.2, 0.01, 20.0, 0.0, 10.0), std::sqrt(0.08));
+    EXPECT_DOUBLE_EQ(VerletList::optimalSkin(0.2, 0.0, 20.0, 0.02, 10.0), 0.02);
+    EXPECT_DOUBLE_EQ(VerletList::optimalSkin(0.2, 1.0, 20.0, 0.02, 0.5), 0.5);
+    // (a box too small for sMin: sMax wins)
+    EXPECT_DOUBLE_EQ(VerletList::optimalSkin(0.2, 0.0, 20.0, 0.02, 0.01), 0.01);
+    // The periodic box allows L/2/1.01 - lMax - c
+    const PeriodicBox box = makeBox(Vector3(6, 8, 6), false, true, false);
+    EXPECT_DOUBLE_EQ(VerletList::largestSkin(0.2, 1.0, box), 4.0/1.01 - 1.2);
+    EXPECT_EQ(VerletList::largestSkin(0.2, 1.0, PeriodicBox()), HUGE_VAL);
+    // A new skin applies from the next build
+    std::mt19937 gen(24);
+    const Configuration c = randomFibers(gen, 20, 4, l, a, Vector3(4, 4, 4));
+    VerletList list(cutoff, 0.1, PeriodicBox(), 1);
+    list.update(c.segments, c.ids);
+    list.setSkin(0.3);
+    EXPECT_DOUBLE_EQ(list.skin(), 0.1);
+    list.requestRebuild();
+    list.update(c.segments, c.ids);
+    EXPECT_DOUBLE_EQ(list.skin(), 0.3);
+    EXPECT_THROW(list.setSkin(0.0), std::invalid_argument);
 }

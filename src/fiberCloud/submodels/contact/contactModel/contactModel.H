@@ -198,6 +198,19 @@ public:
 
         //- Same-fiber index distance that is skipped (0: automatic)
         virtual label nExcluded() const = 0;
+
+        //- The skin follows the cost rule at each build
+        //  (docs/core-contact.md section 10) instead of skin(a)
+        virtual bool skinAuto() const
+        {
+            return false;
+        }
+
+        //- The rule's cost ratio beta (a build over one list pass)
+        virtual scalar skinCostRatio() const
+        {
+            return 20;
+        }
 };
 
 

@@ -39,6 +39,32 @@ bool Foam::contactModels::excludedVolume::readTreatment(const dictionary& d)
 }
 
 
+Foam::scalar Foam::contactModels::excludedVolume::readSkin
+(
+    const dictionary& d
+)
+{
+    if (!d.found("skin"))
+    {
+        return -1;
+    }
+    ITstream& is = d.lookup("skin");
+    const token t(is);
+    if (t.isWord())
+    {
+        if (t.wordToken() != "auto")
+        {
+            FatalIOErrorInFunction(d)
+                << "contact/excludedVolumeCoeffs/skin " << t.wordToken()
+                << ": a length [m] or auto (the cost rule of"
+                << " docs/core-contact.md section 10)" << exit(FatalIOError);
+        }
+        return 0;
+    }
+    return d.getCheck<scalar>("skin", scalarMinMax(VSMALL, GREAT));
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::contactModels::excludedVolume::excludedVolume(const dictionary& dict, const scalar rho)
@@ -61,8 +87,14 @@ Foam::contactModels::excludedVolume::excludedVolume(const dictionary& dict, cons
             "cutoff", std::log(1e3)/Bev_, scalarMinMax(VSMALL, GREAT)
         )
     ),
-    skin_(coeffs_.found("skin")
-      ? coeffs_.getCheck<scalar>("skin", scalarMinMax(VSMALL, GREAT)) : -1),
+    skin_(readSkin(coeffs_)),
+    skinCostRatio_
+    (
+        coeffs_.getCheckOrDefault<scalar>
+        (
+            "skinCostRatio", 20, scalarMinMax(VSMALL, GREAT)
+        )
+    ),
     nExcluded_(coeffs_.found("nExcluded")
       ? coeffs_.getCheck<label>("nExcluded", labelMinMax(1, 100)) : 0),
     implicit_(readTreatment(coeffs_))
@@ -80,6 +112,10 @@ Foam::contactModels::excludedVolume::excludedVolume(const dictionary& dict, cons
     Info<< "shearRateRef " << shearRateRef_ << " 1/s, Bev " << Bev_
         << ", cutoff " << hCut_ << ", treatment "
         << (implicit_ ? "implicit" : "explicit");
+    if (skin_ == 0)
+    {
+        Info<< ", skin auto (skinCostRatio " << skinCostRatio_ << ")";
+    }
     if (Aev_ > 0)
     {
         Info<< ", Aev " << Aev_ << " N";

@@ -36,6 +36,7 @@ Usage
             // nu           1e-3;   // default: the flow's viscosity
             shearRateRef    10;     // reference shear rate [1/s]
             // Aev  1e-9;  Bev 10;  cutoff 0.69;  skin 5e-6;  nExcluded 1;
+            // skin auto;  skinCostRatio 20;  // the cost rule
             // treatment implicit;  // default explicit (docs/core-contact.md)
         }
     }
@@ -49,7 +50,8 @@ Usage
         treatment    | explicit or implicit (docs/core-contact.md section 9) | no  | explicit
         Bev          | steepness [-]                         | no  | 10
         cutoff       | cut-off gap ratio hc = (|G| - 2a)/a   | no  | ln(1e3)/Bev
-        skin         | Verlet skin [m]; a few times the largest end displacement per step keeps rebuilds rare (count in the progress line) | no  | 0.5 a
+        skin         | Verlet skin [m], or auto: at each build sqrt(2 beta c Delta) for the cut-off c and the largest end displacement per step Delta, within 0.1 a .. l_max (docs/core-contact.md section 10) | no  | 0.5 a
+        skinCostRatio | beta of skin auto: a build's cost over one step's pass over a list of range c, per segment | no | 20
         nExcluded    | same-fiber index distance skipped     | no  | 1, or 2 when l < (2 + hc) a
     \endtable
 
@@ -88,8 +90,10 @@ class excludedVolume
     const scalar Bev_;
     const scalar hCut_;
 
-    //- Skin [m] (-1: 0.5 a) and exclusion (0: automatic)
+    //- Skin [m] (-1: 0.5 a; 0: auto, the cost rule), the rule's cost
+    //  ratio, and exclusion (0: automatic)
     const scalar skin_;
+    const scalar skinCostRatio_;
     const label nExcluded_;
 
     //- Implicit or explicit (default) treatment
@@ -98,6 +102,9 @@ class excludedVolume
 
     //- The treatment keyword (FatalIOError for another word)
     static bool readTreatment(const dictionary& d);
+
+    //- The skin keyword: a length, or the word auto (returns 0)
+    static scalar readSkin(const dictionary& d);
 
 
 public:
@@ -144,6 +151,16 @@ public:
     label nExcluded() const override
     {
         return nExcluded_;
+    }
+
+    bool skinAuto() const override
+    {
+        return skin_ == 0;
+    }
+
+    scalar skinCostRatio() const override
+    {
+        return skinCostRatio_;
     }
 };
 
