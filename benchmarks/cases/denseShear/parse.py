@@ -3,7 +3,10 @@
 results.jsonl next to the run), or --summary: the largest stable gdot dt of
 each treatment.
     parse.py <run dir> <treatment> <gdot dt> <strain>
-    parse.py --summary <dir of the runs>"""
+    parse.py --summary <dir of the runs>
+    parse.py --neighbour <run dir> <variant> <gdot dt> <strain>: the
+        neighbour list's builds per unit strain and the contacts phase's
+        CPU s per step (profile), for a skin variant"""
 import json
 import os
 import re
@@ -112,8 +115,38 @@ def scaling(d):
     }))
 
 
+def neighbour(d, variant, gdt, strain):
+    log = open(os.path.join(d, "log.fiberFoam"), errors="replace").read()
+    builds = re.findall(r"\(neighbour-list builds (\d+)\)", log)
+    prof = re.findall(r"profile over (\d+) steps, CPU s per step: gather \S+"
+                      r" contacts (\S+) .*?, total (\S+);", log)
+    pairs = re.findall(r"contacts (\d+) \(segment pairs in the cut-off", log)
+    cpu = re.findall(r"ExecutionTime = ([-+0-9.eE]+) s", log)
+    times = [float(t) for t in re.findall(r": time ([-+0-9.eE]+), fibers", log)]
+    reached = GDOT * times[-1] if times else 0.0
+    nb = int(builds[-1]) if builds else None
+    res = {
+        "benchmark": f"denseShear/neighbour/{variant}/gdt{gdt}",
+        "variant": variant,
+        "gdot_dt": float(gdt),
+        "strain_reached": reached,
+        "steps": int(prof[-1][0]) if prof else None,
+        "list_builds": nb,
+        "list_builds_per_unit_strain": nb / reached if nb and reached > 0 else None,
+        "list_builds_per_s_physical": nb / times[-1] if nb and times and times[-1] > 0 else None,
+        "contacts_cpu_s_per_step": float(prof[-1][1]) if prof else None,
+        "total_cpu_s_per_step": float(prof[-1][2]) if prof else None,
+        "contacts_share": float(prof[-1][1]) / float(prof[-1][2]) if prof else None,
+        "segment_pairs_in_cutoff_last": int(pairs[-1]) if pairs else None,
+        "wall_s_per_unit_strain": float(cpu[-1]) / reached if cpu and reached > 0 else None,
+    }
+    print(json.dumps(res))
+
+
 if __name__ == "__main__":
-    if sys.argv[1] == "--scaling":
+    if sys.argv[1] == "--neighbour":
+        neighbour(sys.argv[2], sys.argv[3], sys.argv[4], float(sys.argv[5]))
+    elif sys.argv[1] == "--scaling":
         scaling(sys.argv[2])
     elif sys.argv[1] == "--summary":
         summary(sys.argv[2])

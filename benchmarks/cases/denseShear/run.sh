@@ -18,6 +18,13 @@
 # A run is stopped at its first per-step guard violation.
 # FIBERFOAM_BENCH_SCALING ("754 7540"): fiber counts of the cost-per-segment-
 # step runs (x 16 segments; 62500 gives 1e6 segments, about 10 min more).
+# FIBERFOAM_BENCH_NEIGHBOUR ("2.5e-3 1e-2"): gdot dt of the neighbour-list
+# runs (implicit, to FIBERFOAM_BENCH_STRAIN, profile on), each with three
+# variants from the same seeded state: skin 0.5 a with a rebuild on every
+# wrap through the cyclic face (as before; benchmark hook
+# FIBERFOAM_NEIGHBOUR_NOUNWRAP=1), skin 0.5 a with the wraps taken out, and
+# skin auto (docs/core-contact.md section 10): list builds per unit strain
+# and the contacts phase's CPU s per step.
 #------------------------------------------------------------------------------
 here="$(cd "${0%/*}" && pwd)" || exit 1
 runDir="$1"
@@ -27,6 +34,7 @@ strain="${FIBERFOAM_BENCH_STRAIN:-1}"
 explicitScan="${FIBERFOAM_BENCH_EXPLICIT:-2.5e-4 5e-4 1e-3}"
 implicitScan="${FIBERFOAM_BENCH_IMPLICIT:-5e-3 1e-2 2e-2 4e-2}"
 scaling="${FIBERFOAM_BENCH_SCALING:-754 7540}"
+neighbourScan="${FIBERFOAM_BENCH_NEIGHBOUR:-2.5e-3 1e-2}"
 PYTHON=/usr/bin/python3
 lib="$here/../../../tests/cases/fiberCases"
 
@@ -76,7 +84,31 @@ do
             || fail "parse.py $dir"
     done
 done
-"$PYTHON" "$here/parse.py" --summary . || fail "parse.py --summary"
+if [ -f results.jsonl ]
+then
+    "$PYTHON" "$here/parse.py" --summary . || fail "parse.py --summary"
+fi
+
+# Neighbour list: builds and contact cost of the skin variants
+a="$("$PYTHON" -c 'print(0.4e-3 / 2 * 0.5)')"
+for gdt in $neighbourScan
+do
+    for variant in wrapRebuild fixed auto
+    do
+        dir="neighbour-$variant-$gdt"
+        cp -r seeded "$dir" || exit 1
+        skin="$a"
+        [ "$variant" = auto ] && skin=auto
+        "$PYTHON" "$here/setup.py" run "$dir" implicit "$gdt" "$strain" "$skin" \
+            || fail "setup.py run $dir"
+        hook=0
+        [ "$variant" = wrapRebuild ] && hook=1
+        (cd "$dir" && FIBERFOAM_NEIGHBOUR_NOUNWRAP=$hook fiberFoam >log.fiberFoam 2>&1) \
+            || fail "fiberFoam ($dir/log.fiberFoam)"
+        "$PYTHON" "$here/parse.py" --neighbour "$dir" "$variant" "$gdt" "$strain" \
+            || fail "parse.py --neighbour $dir"
+    done
+done
 
 # Cost per segment-step with contacts (implicit, gdot dt 0.01, 16 %) for
 # larger cells of the same fibers: 10 steps, the median clock per step of

@@ -8,8 +8,10 @@ oil of 12.2 Pa s (rho 1000, nu 0.0122); beadChain, AB2, implicit bending,
 excludedVolume defaults, coulomb mu 0.5, wallPlanes.
 
     setup.py seed <case> <tests/cases/fiberCases dir> [nFibers]
-    setup.py run <case> <treatment> <gdot dt> <strain>
-nFibers scales the box at the same fraction (default 754)."""
+    setup.py run <case> <treatment> <gdot dt> <strain> [skin]
+nFibers scales the box at the same fraction (default 754). A skin (a
+length or auto) is written into the contact coefficients, with the
+per-phase profile on (the neighbour-list runs)."""
 import os
 import sys
 
@@ -56,7 +58,8 @@ seed 11;
 """)
 
 
-def cloud(treatment):
+def cloud(treatment, skin=None):
+    extra = f" skin {skin};" if skin else ""
     return (f"material {{ rho 1000; E 2e9; sigmaU 1e12; }}\n"
             f"hydrodynamics {{ model beadChain; }}\n"
             f"flowProvider {{ model analytic; analyticCoeffs {{ flow simpleShear;"
@@ -64,7 +67,7 @@ def cloud(treatment):
             "integrator { model adamsBashforth2; }\n"
             "bending { model linearHinge; linearHingeCoeffs { implicit true; } }\n"
             f"contact {{ model excludedVolume; excludedVolumeCoeffs {{"
-            f" shearRateRef {GDOT!r}; treatment {treatment}; }} }}\n"
+            f" shearRateRef {GDOT!r}; treatment {treatment};{extra} }} }}\n"
             "friction { model coulomb; coulombCoeffs { mu 0.5; } }\n"
             "wall { model wallPlanes; }\n"
             "breakage { model none; }\n"
@@ -74,7 +77,7 @@ def cloud(treatment):
             "guard { stop false; }\n")
 
 
-def run(case, treatment, gdt, strain):
+def run(case, treatment, gdt, strain, skin=None):
     sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "..",
                                     "tests", "cases", "fiberCases"))
     from fiberCases import write
@@ -83,7 +86,8 @@ def run(case, treatment, gdt, strain):
     nSteps = int(round(end / dt))
     write(f"{case}/constant/fiberCloudProperties", "constant",
           "fiberCloudProperties",
-          cloud(treatment) + f"\nlogInterval {max(1, nSteps // 20)};\n")
+          cloud(treatment, skin) + f"\nlogInterval {max(1, nSteps // 20)};\n"
+          + ("profile true;\n" if skin else ""))
     ctl = open(f"{case}/system/controlDict").read()
     import re
     ctl = re.sub(r"endTime [^;]*;", f"endTime {end!r};", ctl)
@@ -96,4 +100,5 @@ if __name__ == "__main__":
     if sys.argv[1] == "seed":
         seed(sys.argv[2], sys.argv[3], int(sys.argv[4]) if len(sys.argv) > 4 else 754)
     else:
-        run(sys.argv[2], sys.argv[3], float(sys.argv[4]), float(sys.argv[5]))
+        run(sys.argv[2], sys.argv[3], float(sys.argv[4]), float(sys.argv[5]),
+            sys.argv[6] if len(sys.argv) > 6 else None)

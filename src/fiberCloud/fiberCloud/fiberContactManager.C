@@ -121,13 +121,13 @@ Foam::scalar Foam::fiberContactManager::autoSkin
     }
     const scalar sMax = min
     (
-        lMax_,
+        2*cutoff_,
         scalar(fiberCore::VerletList::largestSkin(cutoff_, lMax_, box_))
     );
     return fiberCore::VerletList::optimalSkin
     (
-        cutoff_, dt*std::sqrt(u2), contact_.skinCostRatio(), 0.1*aMax_,
-        sMax
+        cutoff_, lMax_, dt*std::sqrt(u2), contact_.skinCostRatio(),
+        0.1*aMax_, sMax
     );
 }
 
@@ -151,6 +151,13 @@ void Foam::fiberContactManager::readTestHooks()
         Info<< "fiberCloud " << cloudName_ << ": test hook: neighbour pairs"
             << " written every " << dumpInterval_ << " steps to "
             << dumpDir_ << endl;
+    }
+    const char* noUnwrap = std::getenv("FIBERFOAM_NEIGHBOUR_NOUNWRAP");
+    if (noUnwrap && std::string(noUnwrap) == "1")
+    {
+        verlet_->unwrapImages(false);
+        Info<< "fiberCloud " << cloudName_ << ": benchmark hook: a wrap"
+            << " through a cyclic face rebuilds the neighbour list" << endl;
     }
     const char* freeze = std::getenv("FIBERFOAM_NEIGHBOUR_FREEZE");
     if (freeze && std::string(freeze) == "1")
@@ -276,7 +283,7 @@ void Foam::fiberContactManager::start
     {
         Info<< "auto (sqrt(2 beta c Delta), beta " << contact_.skinCostRatio()
             << ", within " << 0.1*aMax << " .. "
-            << min(lMax, scalar(fiberCore::VerletList::largestSkin(cutoff, lMax, box_)))
+            << min(2*cutoff, scalar(fiberCore::VerletList::largestSkin(cutoff, lMax, box_)))
             << " m)";
     }
     else

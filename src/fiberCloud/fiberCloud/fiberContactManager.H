@@ -30,14 +30,16 @@ Description
     With skin auto (contactModel::skinAuto) the skin of each build is the
     cost rule fiberCore::VerletList::optimalSkin for the step's largest
     end displacement dt max(|v|, |v + w x l p|) (the last step's rates),
-    within 0.1 a .. min(l_max, what the periodic box allows).
+    within 0.1 a .. min(2 c, what the periodic box allows), c the cut-off.
 
     Test hook (docs/core-contact.md section 10): the environment variable
     FIBERFOAM_NEIGHBOUR_DUMP="<interval> <directory>" writes, every
     interval-th step, the segments the list saw and the list's pairs
     inside the cut-off, for a brute-force comparison
     (tests/cases/neighbourCheck); FIBERFOAM_NEIGHBOUR_FREEZE=1 never
-    rebuilds after the first build (a stale list, for the negative check).
+    rebuilds after the first build (a stale list, for the negative check);
+    FIBERFOAM_NEIGHBOUR_NOUNWRAP=1 rebuilds on every wrap, as before wraps
+    were taken out (benchmarks/cases/denseShear measures the difference).
 
 SourceFiles
     fiberContactManager.C

@@ -44,14 +44,37 @@ void fiberCore::VerletList::setSkin(double skin)
 double fiberCore::VerletList::optimalSkin
 (
     double cutoff,
+    double l,
     double displacementPerStep,
     double beta,
     double sMin,
     double sMax
 )
 {
-    const double s = std::sqrt(2.0*beta*cutoff*std::max(0.0, displacementPerStep));
-    return std::max(std::min(s, sMax), std::min(sMin, sMax));
+    const double pi = 3.14159265358979323846;
+    auto V = [&](double r)
+    {
+        return (4.0*pi/3.0)*r*r*r + 2.0*pi*l*r*r + 0.5*pi*l*l*r;
+    };
+    auto dV = [&](double r)
+    {
+        return 4.0*pi*r*r + 4.0*pi*l*r + 0.5*pi*l*l;
+    };
+    const double rhs = 2.0*beta*std::max(0.0, displacementPerStep)*V(cutoff);
+    const double lo = std::min(sMin, sMax);
+    // s^2 V'(c + s) increases with s: bisection on [0, sMax]
+    if (sMax*sMax*dV(cutoff + sMax) <= rhs)
+    {
+        return sMax;
+    }
+    double a = 0.0;
+    double b = sMax;
+    for (int it = 0; it < 60; ++it)
+    {
+        const double m = 0.5*(a + b);
+        (m*m*dV(cutoff + m) < rhs ? a : b) = m;
+    }
+    return std::max(0.5*(a + b), lo);
 }
 
 
@@ -78,8 +101,8 @@ bool fiberCore::VerletList::unwrap(const std::vector<Segment>& segments)
 {
     const std::size_t N = segments.size();
     const double limit2 = 0.25*skin_*skin_;
-    const bool periodic =
-        box_.periodic[0] || box_.periodic[1] || box_.periodic[2];
+    const bool periodic = unwrapImages_
+     && (box_.periodic[0] || box_.periodic[1] || box_.periodic[2]);
     if (periodic)
     {
         wrap_.assign(N, std::array<int, 3>{{0, 0, 0}});

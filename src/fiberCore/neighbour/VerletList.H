@@ -84,13 +84,18 @@ public:
     }
 
     //- The skin that minimises the cost per step, docs/core-contact.md
-    //  section 10: s = sqrt(2 beta c Delta), clipped to [sMin, sMax].
-    //  cutoff c [m]; Delta: largest end displacement per step [m];
-    //  beta: cost of a build over that of one step's pass over a list of
-    //  range c, per segment (> 0)
+    //  section 10: the root s of s^2 V'(c + s) = 2 beta Delta V(c), with
+    //  V(r) = (4 pi/3) r^3 + 2 pi l r^2 + (pi/2) l^2 r the volume in which
+    //  a randomly oriented axis of length l lies within r of another (the
+    //  list grows as V(c + s); a build every s/(2 Delta) steps), clipped
+    //  to [sMin, sMax]; l >> c gives s = sqrt(2 beta c Delta).
+    //  cutoff c [m]; l: segment length [m]; Delta: largest end
+    //  displacement per step [m]; beta: the cost of a build over that of
+    //  one step's pass over a list of range c (> 0)
     static double optimalSkin
     (
         double cutoff,
+        double l,
         double displacementPerStep,
         double beta,
         double sMin,
@@ -137,6 +142,13 @@ public:
         return nWraps_;
     }
 
+    //- Benchmark hook: false treats a wrap as a motion (a rebuild, as
+    //  before wraps were taken out), to measure what the update saves
+    void unwrapImages(bool on)
+    {
+        unwrapImages_ = on;
+    }
+
     //- Test hook, never for production runs: reuse the list whatever the
     //  displacement (a stale list, to show that a brute-force check fails)
     void freeze(bool on)
@@ -157,6 +169,7 @@ private:
     CellList cells_;
     bool valid_ = false;
     bool frozen_ = false;
+    bool unwrapImages_ = true;
     int nBuilds_ = 0;
     long nWraps_ = 0;
     std::vector<NeighbourPair> pairs_;

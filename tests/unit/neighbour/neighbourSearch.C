@@ -413,12 +413,27 @@ TEST(verletList, pairOrderIndependentOfSkin)
 
 TEST(verletList, skinRule)
 {
-    // s = sqrt(2 beta c Delta) within [sMin, sMax]
-    EXPECT_DOUBLE_EQ(VerletList::optimalSkin(0.2, 0.01, 20.0, 0.0, 10.0), std::sqrt(0.08));
-    EXPECT_DOUBLE_EQ(VerletList::optimalSkin(0.2, 0.0, 20.0, 0.02, 10.0), 0.02);
-    EXPECT_DOUBLE_EQ(VerletList::optimalSkin(0.2, 1.0, 20.0, 0.02, 0.5), 0.5);
+    // Long segments (l >> c): s = sqrt(2 beta c Delta), within [sMin, sMax]
+    const double sLong = VerletList::optimalSkin(0.2, 1e6, 0.01, 20.0, 0.0, 10.0);
+    EXPECT_NEAR(sLong, std::sqrt(0.08), 1e-5*std::sqrt(0.08));
+    EXPECT_DOUBLE_EQ(VerletList::optimalSkin(0.2, 1.0, 0.0, 20.0, 0.02, 10.0), 0.02);
+    EXPECT_DOUBLE_EQ(VerletList::optimalSkin(0.2, 1.0, 1.0, 20.0, 0.02, 0.5), 0.5);
     // (a box too small for sMin: sMax wins)
-    EXPECT_DOUBLE_EQ(VerletList::optimalSkin(0.2, 0.0, 20.0, 0.02, 0.01), 0.01);
+    EXPECT_DOUBLE_EQ(VerletList::optimalSkin(0.2, 1.0, 0.0, 20.0, 0.02, 0.01), 0.01);
+    // Points (l = 0): V ~ r^3, s^2 3 (c + s)^2 = 2 beta Delta c^3
+    const double s0 = VerletList::optimalSkin(0.2, 0.0, 0.01, 20.0, 0.0, 10.0);
+    EXPECT_NEAR(3.0*s0*s0*(0.2 + s0)*(0.2 + s0), 2.0*20.0*0.01*0.008, 1e-12);
+    // It is the minimum of the cost model V(c + s)/V(c) + beta 2 Delta/s
+    const double pi = 3.14159265358979323846;
+    const double lSeg = 0.4;
+    auto V = [&](double r)
+    {
+        return (4.0*pi/3.0)*r*r*r + 2.0*pi*lSeg*r*r + 0.5*pi*lSeg*lSeg*r;
+    };
+    auto cost = [&](double sk) { return V(0.2 + sk)/V(0.2) + 20.0*2.0*0.01/sk; };
+    const double sOpt = VerletList::optimalSkin(0.2, lSeg, 0.01, 20.0, 0.0, 10.0);
+    EXPECT_LT(cost(sOpt), cost(0.9*sOpt));
+    EXPECT_LT(cost(sOpt), cost(1.1*sOpt));
     // The periodic box allows L/2/1.01 - lMax - c
     const PeriodicBox box = makeBox(Vector3(6, 8, 6), false, true, false);
     EXPECT_DOUBLE_EQ(VerletList::largestSkin(0.2, 1.0, box), 4.0/1.01 - 1.2);

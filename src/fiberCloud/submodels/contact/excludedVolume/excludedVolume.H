@@ -50,7 +50,7 @@ Usage
         treatment    | explicit or implicit (docs/core-contact.md section 9) | no  | explicit
         Bev          | steepness [-]                         | no  | 10
         cutoff       | cut-off gap ratio hc = (|G| - 2a)/a   | no  | ln(1e3)/Bev
-        skin         | Verlet skin [m], or auto: at each build sqrt(2 beta c Delta) for the cut-off c and the largest end displacement per step Delta, within 0.1 a .. l_max (docs/core-contact.md section 10) | no  | 0.5 a
+        skin         | Verlet skin [m], or auto: at each build the minimum of the cost model for the cut-off c, the segment length and the largest end displacement per step (long segments: sqrt(2 beta c Delta)), within 0.1 a .. 2 c (docs/core-contact.md section 10) | no  | 0.5 a
         skinCostRatio | beta of skin auto: a build's cost over one step's pass over a list of range c, per segment | no | 20
         nExcluded    | same-fiber index distance skipped     | no  | 1, or 2 when l < (2 + hc) a
     \endtable
