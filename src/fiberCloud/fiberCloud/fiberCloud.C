@@ -485,19 +485,27 @@ void Foam::fiberCloud::contactViscosity()
         return;
     }
 
-    // The reference: the mean, fixed at the first start (a restart keeps
-    // it, so its contact law is the uninterrupted run's)
+    // The reference: the matrix's (two phases: the polymer phase's) eta
+    // at shearRateRef where the provider can tell, else the mean on the
+    // fibers; fixed at the first start (a restart keeps it, so its
+    // contact law is the uninterrupted run's)
+    word model;
+    const scalar atRef =
+        flowProvider_->matrixViscosity(contact_->shearRateRef(), model);
     if (state_.etaRef() <= 0)
     {
-        state_.etaRef() = sum/n;
+        state_.etaRef() = atRef > 0 ? atRef : sum/n;
     }
     const scalar given = contact_->etaGiven();
+    const std::string how = given > 0 ? "rho nu of its coefficients"
+      : atRef > 0 ? "the flow's " + model + " at shearRateRef "
+        + std::to_string(contact_->shearRateRef()) + " 1/s"
+      : "the flow's mean on the fibers";
     Info<< "fiberCloud " << name() << ": flow viscosity on the fibers "
         << range.min() << " .. " << range.max() << " Pa s, mean " << sum/n
         << "; the contact law uses "
-        << (given > 0 ? given : state_.etaRef()) << " Pa s ("
-        << (given > 0 ? "rho nu of its coefficients" : "the flow's") << ")"
-        << nl << endl;
+        << (given > 0 ? given : state_.etaRef()) << " Pa s (" << how.c_str()
+        << ")" << nl << endl;
     if (given > 0 && (given < 0.5*range.min() || given > 2*range.max()))
     {
         WarningInFunction

@@ -281,7 +281,7 @@ void Foam::fiberContactManager::start
         << " (axis distance " << cutoff << " m), skin ";
     if (contact_.skinAuto())
     {
-        Info<< "auto (sqrt(2 beta c Delta), beta " << contact_.skinCostRatio()
+        Info<< "auto (the cost rule, beta " << contact_.skinCostRatio()
             << ", within " << 0.1*aMax << " .. "
             << min(2*cutoff, scalar(fiberCore::VerletList::largestSkin(cutoff, lMax, box_)))
             << " m)";

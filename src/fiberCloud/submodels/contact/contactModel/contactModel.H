@@ -209,7 +209,7 @@ public:
         //- The rule's cost ratio beta (a build over one list pass)
         virtual scalar skinCostRatio() const
         {
-            return 20;
+            return 11;
         }
 };
 

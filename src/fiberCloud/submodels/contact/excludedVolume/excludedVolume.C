@@ -46,7 +46,8 @@ Foam::scalar Foam::contactModels::excludedVolume::readSkin
 {
     if (!d.found("skin"))
     {
-        return -1;
+        // The cost rule (docs/core-contact.md section 10)
+        return 0;
     }
     ITstream& is = d.lookup("skin");
     const token t(is);
@@ -92,7 +93,7 @@ Foam::contactModels::excludedVolume::excludedVolume(const dictionary& dict, cons
     (
         coeffs_.getCheckOrDefault<scalar>
         (
-            "skinCostRatio", 20, scalarMinMax(VSMALL, GREAT)
+            "skinCostRatio", 11, scalarMinMax(VSMALL, GREAT)
         )
     ),
     nExcluded_(coeffs_.found("nExcluded")

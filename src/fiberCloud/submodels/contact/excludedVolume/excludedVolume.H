@@ -21,8 +21,10 @@ Description
     is 0 in plug flow and would switch contacts off). lRef is the largest
     segment length of the cloud at the start of the run (kept in
     uniform/lagrangian/<cloud>/fiberCloudState across restarts).
-    Neighbours: fiberCore::VerletList with cut-off (2 + hc) a and the skin;
-    rebuilt when a segment end moved by skin/2, after a breakage and at
+    Neighbours: fiberCore::VerletList with cut-off (2 + hc) a and the skin
+    (default auto: the cost rule at each build, docs/core-contact.md
+    section 10); rebuilt when a segment end moved by skin/2, after a
+    breakage and at
     the first step after each write time (so that a restart sums the
     contact forces in the same order as an uninterrupted run).
 
@@ -36,7 +38,7 @@ Usage
             // nu           1e-3;   // default: the flow's viscosity
             shearRateRef    10;     // reference shear rate [1/s]
             // Aev  1e-9;  Bev 10;  cutoff 0.69;  skin 5e-6;  nExcluded 1;
-            // skin auto;  skinCostRatio 20;  // the cost rule
+            // skin auto;  skinCostRatio 11;  // the cost rule (default)
             // treatment implicit;  // default explicit (docs/core-contact.md)
         }
     }
@@ -50,8 +52,8 @@ Usage
         treatment    | explicit or implicit (docs/core-contact.md section 9) | no  | explicit
         Bev          | steepness [-]                         | no  | 10
         cutoff       | cut-off gap ratio hc = (|G| - 2a)/a   | no  | ln(1e3)/Bev
-        skin         | Verlet skin [m], or auto: at each build the minimum of the cost model for the cut-off c, the segment length and the largest end displacement per step (long segments: sqrt(2 beta c Delta)), within 0.1 a .. 2 c (docs/core-contact.md section 10) | no  | 0.5 a
-        skinCostRatio | beta of skin auto: a build's cost over one step's pass over a list of range c, per segment | no | 20
+        skin         | Verlet skin [m], or auto: at each build the minimum of the cost model for the cut-off c, the segment length and the largest end displacement per step (long segments: sqrt(2 beta c Delta)), within 0.1 a .. 2 c (docs/core-contact.md section 10) | no  | auto
+        skinCostRatio | beta of skin auto: a build's cost over one step's pass over a list of range c (measured 11 in the 16 % shear cell) | no | 11
         nExcluded    | same-fiber index distance skipped     | no  | 1, or 2 when l < (2 + hc) a
     \endtable
 
@@ -90,7 +92,7 @@ class excludedVolume
     const scalar Bev_;
     const scalar hCut_;
 
-    //- Skin [m] (-1: 0.5 a; 0: auto, the cost rule), the rule's cost
+    //- Skin [m] (0: auto, the cost rule, the default), the rule's cost
     //  ratio, and exclusion (0: automatic)
     const scalar skin_;
     const scalar skinCostRatio_;
@@ -145,6 +147,7 @@ public:
 
     scalar skin(const scalar a) const override
     {
+        // (auto: the first build's skin, before any rate is known)
         return skin_ > 0 ? skin_ : 0.5*a;
     }
 

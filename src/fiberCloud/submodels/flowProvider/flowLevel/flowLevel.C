@@ -255,6 +255,7 @@ Foam::flowLevel::flowLevel
             << "Name the case the flow was solved in" << exit(FatalIOError);
     }
     const IOdictionary transportDict(transportIO);
+    transportDict_ = transportDict;
     twoPhase_ = transportDict.found("phases");
     if (twoPhase_)
     {

@@ -49,6 +49,7 @@ SourceFiles
 #include "singlePhaseTransportModel.H"
 #include "incompressibleTwoPhaseMixture.H"
 #include "interpolationModel.H"
+#include "matrixViscosity.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -78,6 +79,9 @@ class flowLevel
 
         //- Name of the first phase's volume fraction (two phases)
         word alpha1Name_;
+
+        //- The flow case's transportProperties (matrixViscosity)
+        dictionary transportDict_;
 
         //- Fields at the loaded time
         autoPtr<volVectorField> U_;
@@ -188,6 +192,12 @@ public:
         const volScalarField& alpha1() const
         {
             return mixture_->alpha1();
+        }
+
+        //- The matrix's eta at a uniform shear rate (matrixViscosity.H)
+        scalar matrixViscosity(const scalar gdot, word& model) const
+        {
+            return matrixViscosityAt(transportDict_, rho_, gdot, model);
         }
 };
 

@@ -163,6 +163,16 @@ public:
             return false;
         }
 
+        //- The matrix's dynamic viscosity [Pa s] at a uniform shear rate
+        //  gdot (two phases: the first, polymer phase's), for the contact
+        //  law's default eta (matrixViscosity.H); -1 (the default): the
+        //  provider cannot tell, the cloud takes the flow's mean on the
+        //  fibers. model: what it evaluated
+        virtual scalar matrixViscosity(const scalar gdot, word& model) const
+        {
+            return -1;
+        }
+
         //- Name of the matrix phase's volume fraction field (two phases,
         //  e.g. alpha.water; single phase: empty)
         virtual word matrixFractionName() const

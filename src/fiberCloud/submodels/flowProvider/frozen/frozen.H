@@ -138,6 +138,11 @@ public:
             return level_->twoPhase();
         }
 
+        scalar matrixViscosity(const scalar gdot, word& model) const override
+        {
+            return level_->matrixViscosity(gdot, model);
+        }
+
         word matrixFractionName() const override
         {
             return level_->alpha1Name();

@@ -154,6 +154,11 @@ public:
             return level_[0]->twoPhase();
         }
 
+        scalar matrixViscosity(const scalar gdot, word& model) const override
+        {
+            return level_[0]->matrixViscosity(gdot, model);
+        }
+
         word matrixFractionName() const override
         {
             return level_[0]->alpha1Name();
