@@ -499,7 +499,7 @@ void Foam::fiberCloud::contactViscosity()
     const scalar given = contact_->etaGiven();
     const std::string how = given > 0 ? "rho nu of its coefficients"
       : atRef > 0 ? "the flow's " + model + " at shearRateRef "
-        + std::to_string(contact_->shearRateRef()) + " 1/s"
+        + Foam::name(contact_->shearRateRef()) + " 1/s"
       : "the flow's mean on the fibers";
     Info<< "fiberCloud " << name() << ": flow viscosity on the fibers "
         << range.min() << " .. " << range.max() << " Pa s, mean " << sum/n
