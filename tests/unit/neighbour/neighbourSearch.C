@@ -283,11 +283,18 @@ struct WrapRun
     int nContacts;
 };
 
-WrapRun wrapSequence(const PeriodicBox& box, bool wrapInto, unsigned seed)
+WrapRun wrapSequence
+(
+    const PeriodicBox& box,
+    bool wrapInto,
+    unsigned seed,
+    bool unwrapImages = true
+)
 {
     std::mt19937 gen(seed);
     Configuration c = randomFibers(gen, 60, 4, l, a, box.length);
     VerletList list(cutoff, skin, box, 1);
+    list.unwrapImages(unwrapImages);
     std::vector<NeighbourPair> contacts;
     int nContacts = 0;
     for (int step = 0; step < 80; ++step)
@@ -347,6 +354,12 @@ TEST(verletList, periodicWrapsNeedNoRebuild)
     // rounding of the wrapped coordinates: the same builds
     EXPECT_EQ(wrapped.nBuilds, unwrapped.nBuilds);
     EXPECT_LT(wrapped.nBuilds, 40);
+    // The old behaviour (a wrap counted as a motion) rebuilds more, and
+    // is still exact: the test can tell the two apart
+    const WrapRun old = wrapSequence(box, true, 21, false);
+    EXPECT_EQ(old.nWraps, 0);
+    EXPECT_GT(old.nBuilds, wrapped.nBuilds);
+    EXPECT_EQ(old.nContacts, wrapped.nContacts);
 }
 
 TEST(verletList, frozenListMissesContacts)
