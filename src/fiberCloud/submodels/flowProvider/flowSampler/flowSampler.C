@@ -84,11 +84,14 @@ Foam::label Foam::flowSampler::locate
     at = pt;
     xf = -1;
     label celli = -1;
-    if (hint >= 0)
+    // A point beyond the mesh's bounding box (an unwrapped point beyond a
+    // cyclic patch) is in no cell: no walk to the boundary, no octree
+    const bool inBox = searchBox_.contains(pt);
+    if (inBox && hint >= 0)
     {
         celli = search_.findCell(pt, hint);
     }
-    if (celli < 0)
+    if (inBox && celli < 0)
     {
         celli = search_.findCell(pt, -1);
     }
@@ -285,6 +288,89 @@ inline Foam::label Foam::flowSampler::sampleFastPath
 }
 
 
+inline Foam::label Foam::flowSampler::sampleByWalk
+(
+    const interpolationModel& a,
+    const point& pt,
+    label celli,
+    fiberCore::FlowSample& s
+) const
+{
+    const vectorField& Cf = flowMesh_.faceCentres();
+    const vectorField& Sf = flowMesh_.faceAreas();
+    const labelList& own = flowMesh_.faceOwner();
+    const labelList& nei = flowMesh_.faceNeighbour();
+    const cellList& cells = flowMesh_.cells();
+    for (label step = 0; step < maxWalk_; ++step)
+    {
+        label next = -1;
+        scalar farthest = 0;
+        for (const label facei : cells[celli])
+        {
+            // Distance beyond the face plane, outward from celli
+            scalar d = ((pt - Cf[facei]) & Sf[facei])/mag(Sf[facei]);
+            if (own[facei] != celli)
+            {
+                d = -d;
+            }
+            if (d > farthest)
+            {
+                farthest = d;
+                next = facei;
+            }
+        }
+        if (next < 0 || next >= flowMesh_.nInternalFaces())
+        {
+            return -1;
+        }
+        celli = own[next] == celli ? nei[next] : own[next];
+        if (a.sampleInCell(pt, celli, s))
+        {
+            return celli;
+        }
+    }
+    return -1;
+}
+
+
+inline Foam::label Foam::flowSampler::sampleWalks
+(
+    const interpolationModel& a,
+    const point& pt,
+    const label hint,
+    const int k,
+    fiberCore::FlowSample& s,
+    point& at,
+    label& xf
+) const
+{
+    // From the previous point's cell, the point itself
+    label celli = hint >= 0 ? sampleByWalk(a, pt, hint, s) : -1;
+    if (celli >= 0)
+    {
+        return celli;
+    }
+    // From the cell of the point's segment, the image next to it (an
+    // unwrapped point beyond a cyclic patch; the image the search would
+    // map, bit for bit), where sampleFastPath tried that cell
+    if (sameMesh_ && nSeg_ && fiberCells_[k] >= 0)
+    {
+        const label segCell = segmentCell(k);
+        if (segCell != hint || segShift_[k] >= 0)
+        {
+            const point im(image(pt, segShift_[k]));
+            celli = sampleByWalk(a, im, segCell, s);
+            if (celli >= 0)
+            {
+                at = im;
+                xf = segShift_[k];
+            }
+        }
+    }
+    return celli;
+}
+
+
 inline void Foam::flowSampler::sampleNearestCell
 (
     const interpolationModel& a,
@@ -330,6 +416,7 @@ Foam::flowSampler::flowSampler
     shareKeyword_(shareKeyword),
     search_(flowMesh),
     shifts_(periodicTransforms(flowMesh)),
+    searchBox_(flowMesh.bounds()),
     sameMesh_(&flowMesh == &fiberMesh),
     seed_(-1),
     x_(nullptr),
@@ -348,6 +435,8 @@ Foam::flowSampler::flowSampler
         sameMesh_ =
             max(mag(flowMesh.cellCentres() - fiberMesh.cellCentres())) <= tol;
     }
+    // (grown by far more than the search's tolerances)
+    searchBox_.inflate(1e-6);
 }
 
 
@@ -501,7 +590,11 @@ void Foam::flowSampler::sample
         }
         else
         {
-            const label fast = sampleFastPath(a, x[q], pt, hint, k, s, at, xf);
+            label fast = sampleFastPath(a, x[q], pt, hint, k, s, at, xf);
+            if (fast < 0)
+            {
+                fast = sampleWalks(a, pt, hint, k, s, at, xf);
+            }
             if (fast >= 0)
             {
                 if (b)

@@ -15,7 +15,12 @@ Description
     Point location (interpolation models with perPoint(), cellPoint):
     first the fast path of the model (sampleInCell) in the previous
     point's cell, then in the cell of the point's segment (nearest
-    segment, searched forward; same mesh only); otherwise
+    segment, searched forward; same mesh only), then in the cells of a
+    walk from the previous point's cell through the face whose plane the
+    point lies farthest beyond (at most 8 cells, interior faces only: the
+    cell that holds the point, as the search would find it), then such a
+    walk from the segment's cell with the point's periodic image next to
+    that cell (same mesh only); otherwise
     meshSearch::findCell by a face walk from the cell of the fiber's first
     segment for the first point, from the previous point's cell after that
     (the samples run along the chain); the octree search when the walk
@@ -102,6 +107,10 @@ class flowSampler
         //- Transforms of the flow mesh's periodic (cyclic) pairs
         List<periodicTransform> shifts_;
 
+        //- The flow mesh's bounding box, grown by 1e-6 of its size: a
+        //  point beyond it is in no cell
+        boundBox searchBox_;
+
         //- The fiber case's cells are the flow mesh's cells
         bool sameMesh_;
 
@@ -127,6 +136,9 @@ class flowSampler
 
         //- Sample points found outside the flow domain
         mutable label nOutside_;
+
+        //- Most cells a sample walk visits before the search takes over
+        static const label maxWalk_ = 8;
 
         //- The current step (fiber case's time index), its samples and
         //  those in the fiber case's mesh outside the flow mesh; the
@@ -197,6 +209,32 @@ class flowSampler
             const point& pt,
             const label hint,
             int& k,
+            fiberCore::FlowSample& s,
+            point& at,
+            label& xf
+        ) const;
+
+        //- The fast path in the face neighbours of celli, walking through
+        //  the face whose plane pt lies farthest beyond, at most maxWalk_
+        //  cells: the cell where a.sampleInCell took pt, or -1 (a walk
+        //  that reaches a boundary face or does not end)
+        inline label sampleByWalk
+        (
+            const interpolationModel& a,
+            const point& pt,
+            label celli,
+            fiberCore::FlowSample& s
+        ) const;
+
+        //- The walks after the fast path: from hint with pt, then (same
+        //  mesh) from the cell of segment k with the image of pt next to
+        //  it; the cell, at and xf as in sampleFastPath, or -1
+        inline label sampleWalks
+        (
+            const interpolationModel& a,
+            const point& pt,
+            const label hint,
+            const int k,
             fiberCore::FlowSample& s,
             point& at,
             label& xf

@@ -25,6 +25,15 @@ Description
     inside one tet) O(h), with zero mean over a cell. gradU is not
     provided.
 
+    Tet cache: what the fast path's test needs of a cell's tets is made
+    the first time a point is tried in that cell and kept (the mesh does
+    not move): per tet the inverse of the edge matrix, inv(t, det t), of
+    tetrahedron::pointToBarycentric, |det t|/V_cell, and the face
+    triangle's point labels. The barycentric coordinates are then the
+    same product, (inv t) & (x - d), as pointToBarycentric's, so the
+    cached test and weights are those of the uncached one bit for bit.
+    About 1.1 kB per hexahedral cell tried (12 tets of 96 bytes).
+
 Usage
     \verbatim
     interpolation   cellPoint;
@@ -40,6 +49,7 @@ SourceFiles
 
 #include "interpolationModel.H"
 #include "interpolationCellPoint.H"
+#include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -89,6 +99,36 @@ class cellPoint
 
         using interpolationCellPoint<Type>::interpolate;
     };
+
+    //- One tet of a cell (cellPointWeight's decomposition) for the test
+    struct cachedTet
+    {
+        //- inv(t, det t) of tetrahedron::pointToBarycentric
+        tensor invT;
+
+        //- |det t|/V_cell (the test's degeneracy measure)
+        scalar detRel;
+
+        //- The face triangle's points (fv[2] is the tet's point d)
+        triFace fv;
+
+        //- |det t| < SMALL: pointToBarycentric's quarter weights
+        bool degenerate;
+    };
+
+    //- Per cell, the first of its tets in tets_ (-1: not made yet) and
+    //  their count
+    mutable std::vector<label> tetStart_;
+    mutable std::vector<label> tetCount_;
+
+    //- The tets of the cells tried so far
+    mutable std::vector<cachedTet> tets_;
+
+    //- The mesh the cache was made for
+    mutable const polyMesh* cacheMesh_;
+
+    //- The cached tets of celli (made on first use)
+    const cachedTet* cellTets(const label celli, label& n) const;
 
     //- Interpolators (point values made at update)
     autoPtr<interpolator<vector>> UInterp_;
