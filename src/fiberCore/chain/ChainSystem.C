@@ -132,7 +132,7 @@ SolveStatus ChainSystem::solve(int N, double eta, double a)
 
     int info = 0;
     const bool solved = solver == ChainSolver::block
-        ? solveBlock(N, info)
+        ? solveBlock(N, implicit, info)
         : solveBanded(N, implicit, info);
     st.info = info;
     if (!solved)
@@ -197,8 +197,12 @@ SolveStatus ChainSystem::solve(int N, double eta, double a)
 }
 
 
-bool ChainSystem::solveBlock(int N, int& info)
+bool ChainSystem::solveBlock(int N, bool implicit, int& info)
 {
+    if (!implicit)
+    {
+        return solveBlockExplicit(N, info);
+    }
     // Tail of the chain beyond segment i: X_{i+1} = Kxv v_{i+1} + Kxw w_i + gx
     // and the implicit part of M_{i+1} = Kmv v_{i+1} + Kmw w_i + gm
     Matrix3 Kxv = Matrix3::Zero(), Kxw = Matrix3::Zero();
@@ -275,6 +279,65 @@ bool ChainSystem::solveBlock(int N, int& info)
         vs_[i] = vs_[i - 1] + B_[i - 1]*ws_[i - 1];
         Xs_[i] = Kxv_[i]*vs_[i] + Kxw_[i]*ws_[i - 1] + gx_[i];
         ws_[i] = Wv_[i]*vs_[i] + Ww_[i]*ws_[i - 1] + w0_[i];
+    }
+    return true;
+}
+
+
+bool ChainSystem::solveBlockExplicit(int N, int& info)
+{
+    // solveBlock with every c_i = 0: Kxw, Kmv, Kmw, gm and Ww stay zero,
+    // so their products (exact zeros) are left out; every other operation
+    // is solveBlock's in its order, so the solution is the same to the bit
+    // (up to the sign of a zero)
+    Matrix3 Kxv = Matrix3::Zero();
+    Vector3 gx = Vector3::Zero();
+
+    for (int i = N - 1; i >= 0; --i)
+    {
+        const Matrix3& B = B_[i];
+        const Matrix3 S = Rww_[i] - B*Kxv*B;
+        const Matrix3 Qv = -Rwv_[i] + B*Kxv;
+        const Vector3 h = bT_[i] + B*gx;
+
+        bool invertible = false;
+        double det = 0;
+        Matrix3 Sinv;
+        S.computeInverseAndDetWithCheck(Sinv, det, invertible,
+            1e-300);
+        if (!invertible || !std::isfinite(det))
+        {
+            info = i + 1;
+            return false;
+        }
+        Wv_[i] = Sinv*Qv;
+        w0_[i] = Sinv*h;
+
+        const Matrix3 P = Rvw_[i] + Kxv*B;
+        Kxv_[i] = Rvv_[i] + Kxv + P*Wv_[i];
+        gx_[i] = gx - bF_[i] + P*w0_[i];
+
+        Kxv = Kxv_[i];
+        gx = gx_[i];
+    }
+
+    bool invertible = false;
+    double det = 0;
+    Matrix3 Kinv;
+    Kxv_[0].computeInverseAndDetWithCheck(Kinv, det, invertible, 1e-300);
+    if (!invertible || !std::isfinite(det))
+    {
+        info = N + 1;
+        return false;
+    }
+    vs_[0] = -Kinv*gx_[0];
+    Xs_[0].setZero();
+    ws_[0] = Wv_[0]*vs_[0] + w0_[0];
+    for (int i = 1; i < N; ++i)
+    {
+        vs_[i] = vs_[i - 1] + B_[i - 1]*ws_[i - 1];
+        Xs_[i] = Kxv_[i]*vs_[i] + gx_[i];
+        ws_[i] = Wv_[i]*vs_[i] + w0_[i];
     }
     return true;
 }

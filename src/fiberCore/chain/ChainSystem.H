@@ -184,7 +184,9 @@ private:
     std::vector<double> rhs_;
     std::vector<int> ipiv_;
 
-    bool solveBlock(int N, int& info);
+    bool solveBlock(int N, bool implicit, int& info);
+    //- solveBlock without the implicit-bending terms (every c_i = 0)
+    bool solveBlockExplicit(int N, int& info);
     bool solveBanded(int N, bool implicit, int& info);
     void residuals(int N, SolveStatus& st) const;
 };
