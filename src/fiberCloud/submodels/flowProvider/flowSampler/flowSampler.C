@@ -7,6 +7,7 @@
 #include "periodicShifts.H"
 #include "fiberSegment.H"
 #include "Cloud.H"
+#include "cyclicPolyPatch.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -293,9 +294,11 @@ inline Foam::label Foam::flowSampler::sampleByWalk
     const interpolationModel& a,
     const point& pt,
     label celli,
-    fiberCore::FlowSample& s
+    fiberCore::FlowSample& s,
+    label& exitFace
 ) const
 {
+    exitFace = -1;
     const vectorField& Cf = flowMesh_.faceCentres();
     const vectorField& Sf = flowMesh_.faceAreas();
     const labelList& own = flowMesh_.faceOwner();
@@ -321,11 +324,54 @@ inline Foam::label Foam::flowSampler::sampleByWalk
         }
         if (next < 0 || next >= flowMesh_.nInternalFaces())
         {
+            exitFace = next;
             return -1;
         }
         celli = own[next] == celli ? nei[next] : own[next];
         if (a.sampleInCell(pt, celli, s))
         {
+            return celli;
+        }
+    }
+    return -1;
+}
+
+
+inline Foam::label Foam::flowSampler::sampleAcrossCyclic
+(
+    const interpolationModel& a,
+    const point& pt,
+    const label exitFace,
+    fiberCore::FlowSample& s,
+    point& at,
+    label& xf
+) const
+{
+    const polyBoundaryMesh& pbm = flowMesh_.boundaryMesh();
+    const cyclicPolyPatch* cpp =
+        isA<cyclicPolyPatch>(pbm[pbm.whichPatch(exitFace)]);
+    if (!cpp)
+    {
+        return -1;
+    }
+    // The cell beyond the cyclic face; the images in the order the search
+    // tries them (the first that lies in a cell is the search's image)
+    const label start =
+        cpp->neighbPatch().faceCells()[exitFace - cpp->start()];
+    label unused = -1;
+    forAll(shifts_, j)
+    {
+        const point im(shifts_[j].map(pt));
+        if (!searchBox_.contains(im))
+        {
+            continue;
+        }
+        const label celli = a.sampleInCell(im, start, s)
+            ? start : sampleByWalk(a, im, start, s, unused);
+        if (celli >= 0)
+        {
+            at = im;
+            xf = j;
             return celli;
         }
     }
@@ -345,7 +391,8 @@ inline Foam::label Foam::flowSampler::sampleWalks
 ) const
 {
     // From the previous point's cell, the point itself
-    label celli = hint >= 0 ? sampleByWalk(a, pt, hint, s) : -1;
+    label exitFace = -1;
+    label celli = hint >= 0 ? sampleByWalk(a, pt, hint, s, exitFace) : -1;
     if (celli >= 0)
     {
         return celli;
@@ -359,13 +406,25 @@ inline Foam::label Foam::flowSampler::sampleWalks
         if (segCell != hint || segShift_[k] >= 0)
         {
             const point im(image(pt, segShift_[k]));
-            celli = sampleByWalk(a, im, segCell, s);
+            label exitIm = -1;
+            celli = sampleByWalk(a, im, segCell, s, exitIm);
             if (celli >= 0)
             {
                 at = im;
                 xf = segShift_[k];
+                return celli;
+            }
+            if (segShift_[k] < 0)
+            {
+                exitFace = exitIm;
             }
         }
+    }
+    // A point beyond the bounding box that walked out through a cyclic
+    // face (a segment across the cyclic): its image from the cell beyond
+    if (exitFace >= 0 && !searchBox_.contains(pt))
+    {
+        celli = sampleAcrossCyclic(a, pt, exitFace, s, at, xf);
     }
     return celli;
 }

@@ -20,7 +20,9 @@ Description
     point lies farthest beyond (at most 8 cells, interior faces only: the
     cell that holds the point, as the search would find it), then such a
     walk from the segment's cell with the point's periodic image next to
-    that cell (same mesh only); otherwise
+    that cell (same mesh only), then, for a point beyond the bounding box
+    whose walk left through a cyclic face, its periodic images (in the
+    search's order) walked from the cell beyond that face; otherwise
     meshSearch::findCell by a face walk from the cell of the fiber's first
     segment for the first point, from the previous point's cell after that
     (the samples run along the chain); the octree search when the walk
@@ -217,13 +219,29 @@ class flowSampler
         //- The fast path in the face neighbours of celli, walking through
         //  the face whose plane pt lies farthest beyond, at most maxWalk_
         //  cells: the cell where a.sampleInCell took pt, or -1 (a walk
-        //  that reaches a boundary face or does not end)
+        //  that reaches a boundary face, returned in exitFace, or does
+        //  not end)
         inline label sampleByWalk
         (
             const interpolationModel& a,
             const point& pt,
             label celli,
-            fiberCore::FlowSample& s
+            fiberCore::FlowSample& s,
+            label& exitFace
+        ) const;
+
+        //- pt (beyond the bounding box) left the mesh through the cyclic
+        //  face exitFace: its periodic images, in shifts_'s order, tried
+        //  from the cell beyond that face (a walk); cell, at and xf as
+        //  in sampleFastPath, or -1 (also for a face of no cyclic patch)
+        inline label sampleAcrossCyclic
+        (
+            const interpolationModel& a,
+            const point& pt,
+            const label exitFace,
+            fiberCore::FlowSample& s,
+            point& at,
+            label& xf
         ) const;
 
         //- The walks after the fast path: from hint with pt, then (same
