@@ -48,6 +48,7 @@ Usage
 
 #include "fvCFD.H"
 #include "fiberCloud.H"
+#include <charconv>
 #include <csignal>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -63,6 +64,36 @@ namespace
     extern "C" void requestStop(int sig)
     {
         stopSignal = sig;
+    }
+
+    //- The adaptive step's log line, "deltaT = " and the value as Info<<
+    //  writes it (%g at the stream's precision: std::to_chars gives the
+    //  same text, C++17, at a fraction of the stream's instructions),
+    //  ended by nl rather than endl: no flush, a write system call, per
+    //  step. The line is what the tests and benchmarks count the steps by
+    void logDeltaT(const Foam::scalar dt)
+    {
+        Foam::OSstream& os = Foam::Info();
+        const std::ios_base::fmtflags special =
+            std::ios_base::floatfield | std::ios_base::showpoint
+          | std::ios_base::showpos | std::ios_base::uppercase;
+        if (!(os.flags() & special))
+        {
+            char buf[80] = "deltaT = ";
+            const std::to_chars_result r = std::to_chars
+            (
+                buf + 9, buf + sizeof(buf) - 2, dt,
+                std::chars_format::general, os.precision()
+            );
+            if (r.ec == std::errc())
+            {
+                r.ptr[0] = '\n';
+                r.ptr[1] = '\0';
+                os << buf;
+                return;
+            }
+        }
+        os << "deltaT = " << dt << Foam::nl;
     }
 
     void catchStopSignals()
@@ -151,7 +182,7 @@ int main(int argc, char *argv[])
         if (adjust && !first)
         {
             runTime.setDeltaT(fibers.nextDeltaT(maxDeltaT));
-            Info<< "deltaT = " << runTime.deltaTValue() << endl;
+            logDeltaT(runTime.deltaTValue());
         }
         first = false;
         ++runTime;

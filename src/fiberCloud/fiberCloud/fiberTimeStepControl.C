@@ -7,6 +7,7 @@
 #include "MinMax.H"
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -42,11 +43,40 @@ Foam::fiberTimeStepControl::fiberTimeStepControl(const dictionary& cloudDict)
     rotation_(0),
     hingeChange_(0),
     displacement_(0),
-    contactLoad_(0)
+    contactLoad_(0),
+    nStamps_(0)
 {}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::fiberTimeStepControl::cached
+(
+    const fiberCore::FiberSet& all,
+    const int k0,
+    const int N
+) const
+{
+    // One stamp over the range: one afterFiber call wrote all of it (its
+    // fiber held these segments in this order); the same directions to
+    // the bit: the same angles
+    if (N < 2 || k0 + N > int(stamp_.size()) || stamp_[k0] == 0)
+    {
+        return false;
+    }
+    for (int i = 1; i < N; ++i)
+    {
+        if (stamp_[k0 + i] != stamp_[k0])
+        {
+            return false;
+        }
+    }
+    return std::memcmp
+    (
+        pCache_[k0].data(), all.p[k0].data(), N*sizeof(fiberCore::Vector3)
+    ) == 0;
+}
+
 
 void Foam::fiberTimeStepControl::beforeFiber
 (
@@ -58,15 +88,19 @@ void Foam::fiberTimeStepControl::beforeFiber
     const int k0 = all.segBegin(f);
     const int h0 = all.hingeBegin(f);
     pOld_.assign(all.p.begin() + k0, all.p.begin() + k0 + N);
-    cOld_.resize(N);
-    for (int i = 0; i < N; ++i)
+    if (contacts_)
     {
-        cOld_[i] = 0.5*(all.x[h0 + i] + all.x[h0 + i + 1]);
+        cOld_.resize(N);
+        for (int i = 0; i < N; ++i)
+        {
+            cOld_[i] = 0.5*(all.x[h0 + i] + all.x[h0 + i + 1]);
+        }
     }
     thetaOld_.resize(std::max(N - 1, 0));
+    const bool hit = cached(all, k0, N);
     for (int j = 1; j < N; ++j)
     {
-        thetaOld_[j - 1] = all.hingeAngle(f, j);
+        thetaOld_[j - 1] = hit ? thetaCache_[k0 + j] : all.hingeAngle(f, j);
     }
 }
 
@@ -80,24 +114,76 @@ void Foam::fiberTimeStepControl::afterFiber
     const int N = all.nSegments(f);
     const int k0 = all.segBegin(f);
     const int h0 = all.hingeBegin(f);
-    const double d = all.material[f].d;
+
+    // The largest angle between a segment's old and new direction,
+    // atan2(|p0 x p|, p0.p) (accurate when small), taken of the largest
+    // only: (c, s) = (|p0 x p|, p0.p) of two segments are ordered by the
+    // sign of c s_b - s c_b (sin of the angle between them). Where that is
+    // within 1e-12 of the scale, angles closer than about 1e-12 rad, far
+    // more than atan2's rounding, both atan2 are compared: the maximum is
+    // the one of every segment's atan2 to the bit
+    double cb = 0, sb = 1, best = 0;
+    bool known = true;
     for (int i = 0; i < N; ++i)
     {
-        // The angle between the old and new direction, accurate when small
         const double c = pOld_[i].cross(all.p[k0 + i]).norm();
         const double s = pOld_[i].dot(all.p[k0 + i]);
-        rotation_ = max(rotation_, std::atan2(c, s));
-        const fiberCore::Vector3 ci =
-            0.5*(all.x[h0 + i] + all.x[h0 + i + 1]);
-        displacement_ = max(displacement_, (ci - cOld_[i]).norm()/d);
+        const double ahead = c*sb - s*cb;
+        const double tol =
+            1e-12*(std::abs(c) + std::abs(s))*(std::abs(cb) + std::abs(sb));
+        if (ahead > tol)
+        {
+            cb = c;
+            sb = s;
+            known = false;
+        }
+        else if (ahead >= -tol)
+        {
+            if (!known)
+            {
+                best = std::atan2(cb, sb);
+                known = true;
+            }
+            const double t = std::atan2(c, s);
+            if (t > best)
+            {
+                best = t;
+                cb = c;
+                sb = s;
+            }
+        }
+    }
+    rotation_ = max(rotation_, known ? best : std::atan2(cb, sb));
+
+    if (contacts_)
+    {
+        const double d = all.material[f].d;
+        for (int i = 0; i < N; ++i)
+        {
+            const fiberCore::Vector3 ci =
+                0.5*(all.x[h0 + i] + all.x[h0 + i + 1]);
+            displacement_ = max(displacement_, (ci - cOld_[i]).norm()/d);
+        }
+    }
+
+    // The new angles are the next step's old ones (cached())
+    if (int(stamp_.size()) < all.nSegments())
+    {
+        pCache_.resize(all.nSegments());
+        thetaCache_.resize(all.nSegments());
+        stamp_.resize(all.nSegments(), 0);
     }
     for (int j = 1; j < N; ++j)
     {
-        hingeChange_ = max
-        (
-            hingeChange_, std::abs(all.hingeAngle(f, j) - thetaOld_[j - 1])
-        );
+        const double theta = all.hingeAngle(f, j);
+        hingeChange_ = max(hingeChange_, std::abs(theta - thetaOld_[j - 1]));
+        thetaCache_[k0 + j] = theta;
     }
+    std::copy
+    (
+        all.p.begin() + k0, all.p.begin() + k0 + N, pCache_.begin() + k0
+    );
+    std::fill(stamp_.begin() + k0, stamp_.begin() + k0 + N, ++nStamps_);
 }
 
 
@@ -106,15 +192,21 @@ void Foam::fiberTimeStepControl::flowRate
     const std::vector<fiberCore::FlowSample>& s
 )
 {
+    // The largest squares, one sqrt each: sqrt is correctly rounded, so
+    // monotonic, and the result is the largest of the per-sample norms to
+    // the bit (Eigen's norm() is sqrt(squaredNorm()))
+    double omega2 = 0, strain2 = 0;
     for (const fiberCore::FlowSample& q : s)
     {
-        rate_ = max(rate_, 2*q.Omega.norm());
+        omega2 = max(omega2, q.Omega.squaredNorm());
         if (q.hasGradU)
         {
             const fiberCore::Matrix3 D = 0.5*(q.gradU + q.gradU.transpose());
-            rate_ = max(rate_, std::sqrt(2*D.squaredNorm()));
+            strain2 = max(strain2, 2*D.squaredNorm());
         }
     }
+    rate_ = max(rate_, 2*std::sqrt(omega2));
+    rate_ = max(rate_, std::sqrt(strain2));
 }
 
 

@@ -84,6 +84,23 @@ class fiberTimeStepControl
         std::vector<fiberCore::Vector3> cOld_;
         std::vector<double> thetaOld_;
 
+        //- The hinge angles after each fiber's step, by segment index
+        //  (the hinge before the segment), with the directions they were
+        //  computed from and a stamp per afterFiber call: the next step's
+        //  old angles where the directions are still the same to the bit
+        //  (no second atan2 per hinge per step)
+        std::vector<fiberCore::Vector3> pCache_;
+        std::vector<double> thetaCache_;
+        std::vector<unsigned long long> stamp_;
+        unsigned long long nStamps_;
+
+
+    // Private Member Functions
+
+        //- Whether the cache holds the angles of fiber f's current
+        //  directions (segments k0 to k0 + N - 1)
+        bool cached(const fiberCore::FiberSet& all, int k0, int N) const;
+
 
 public:
 
@@ -119,7 +136,7 @@ public:
         void contactLoad(const scalar fN, const scalar bound);
 
         //- The next deltaT after a step dt, at most dtMax; resets the
-        //  measures. Logs the limiting measure
+        //  measures
         scalar nextDeltaT(const scalar dt, const scalar dtMax);
 };
 
