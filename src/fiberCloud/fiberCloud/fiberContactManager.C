@@ -39,7 +39,9 @@ Foam::fiberContactManager::fiberContactManager
     aMax_(0),
     lMax_(0),
     nSteps_(0),
-    dumpInterval_(0)
+    dumpInterval_(0),
+    affine_(true),
+    lastDt_(0)
 {}
 
 
@@ -111,23 +113,41 @@ Foam::scalar Foam::fiberContactManager::autoSkin
     const scalar dt
 ) const
 {
-    // The largest end displacement of one step at the last step's rates
+    // The largest end displacement of one step at the last step's rates,
+    // relative to the fitted linear flow when the list follows it (zero
+    // flow otherwise)
+    const fiberCore::VerletList::LinearFlow flow =
+        affine_ ? flow_ : fiberCore::VerletList::LinearFlow();
     scalar u2 = 0;
     for (std::size_t k = 0; k < segments_.size() && k < all.v.size(); ++k)
     {
         const fiberCore::Segment& s = segments_[k];
-        const fiberCore::Vector3 v1 = all.v[k] + all.w[k].cross(s.l*s.p);
-        u2 = max(u2, scalar(max(all.v[k].squaredNorm(), v1.squaredNorm())));
+        const fiberCore::Vector3 v0 = all.v[k] - flow.u0 - flow.G*s.x0;
+        const fiberCore::Vector3 v1 =
+            all.v[k] + all.w[k].cross(s.l*s.p) - flow.u0 - flow.G*s.end();
+        u2 = max(u2, scalar(max(v0.squaredNorm(), v1.squaredNorm())));
+    }
+    // The affine approach: sigma(F)^2 >= 1 - rho t to first order (rho
+    // the Gershgorin rate of G + G^T), so the reuse limit shrinks by
+    // (c + s) rho dt/4 per step, an extra displacement of that much
+    const fiberCore::Matrix3 S = flow.G + flow.G.transpose();
+    scalar rho = 0;
+    for (int i = 0; i < 3; ++i)
+    {
+        // (sum_{j != i} |S_ij| - S_ii, minus the Gershgorin bound)
+        const scalar off = S.row(i).cwiseAbs().sum() - std::abs(S(i, i));
+        rho = max(rho, off - scalar(S(i, i)));
     }
     const scalar sMax = min
     (
         2*cutoff_,
         scalar(fiberCore::VerletList::largestSkin(cutoff_, lMax_, box_))
     );
+    const scalar delta =
+        dt*(std::sqrt(u2) + 0.25*(cutoff_ + verlet_->skin())*rho);
     return fiberCore::VerletList::optimalSkin
     (
-        cutoff_, lMax_, dt*std::sqrt(u2), contact_.skinCostRatio(),
-        0.1*aMax_, sMax
+        cutoff_, lMax_, delta, contact_.skinCostRatio(), 0.1*aMax_, sMax
     );
 }
 
@@ -158,6 +178,14 @@ void Foam::fiberContactManager::readTestHooks()
         verlet_->unwrapImages(false);
         Info<< "fiberCloud " << cloudName_ << ": benchmark hook: a wrap"
             << " through a cyclic face rebuilds the neighbour list" << endl;
+    }
+    const char* noAffine = std::getenv("FIBERFOAM_NEIGHBOUR_NOAFFINE");
+    if (noAffine && std::string(noAffine) == "1")
+    {
+        affine_ = false;
+        Info<< "fiberCloud " << cloudName_ << ": benchmark hook: the"
+            << " neighbour list's rebuild test ignores the affine flow"
+            << endl;
     }
     const char* freeze = std::getenv("FIBERFOAM_NEIGHBOUR_FREEZE");
     if (freeze && std::string(freeze) == "1")
@@ -297,6 +325,12 @@ void Foam::fiberContactManager::start
         << par.ev.overlapUnderLoad(10*par.ev.Aev, aMax) << " m" << nl
         << endl;
     readTestHooks();
+    if (affine_)
+    {
+        Info<< "fiberCloud " << cloudName_ << ": the neighbour list is"
+            << " reused while the segments' motion relative to the fitted"
+            << " linear flow allows (docs/core-contact.md section 10)" << endl;
+    }
 }
 
 
@@ -373,6 +407,15 @@ void Foam::fiberContactManager::computeLoads
     bool rebuilt = false;
     try
     {
+        if (affine_)
+        {
+            // Any affine map keeps the test exact (VerletList.H); the fit
+            // only makes it a good predictor of the motion
+            flow_ = fiberCore::VerletList::fitLinearFlow(segments_, all.v, box_);
+            verlet_->advance(lastDt_);
+            verlet_->setLinearFlow(flow_);
+        }
+        lastDt_ = dt;
         if (contact_.skinAuto())
         {
             verlet_->setSkin(autoSkin(all, dt));

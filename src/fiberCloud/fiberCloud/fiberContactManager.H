@@ -123,6 +123,13 @@ class fiberContactManager
         label dumpInterval_;
         std::string dumpDir_;
 
+        //- The list's reference follows the fitted linear flow (default;
+        //  FIBERFOAM_NEIGHBOUR_NOAFFINE=1: the plain displacement test),
+        //  the last call's dt (the time since it) and the fitted flow
+        bool affine_;
+        scalar lastDt_;
+        fiberCore::VerletList::LinearFlow flow_;
+
 
     // Private Member Functions
 

@@ -41,6 +41,117 @@ void fiberCore::VerletList::setSkin(double skin)
 }
 
 
+void fiberCore::VerletList::setLinearFlow(const LinearFlow& flow)
+{
+    const Matrix3& G = flow.G;
+    for (int a = 0; a < 3; ++a)
+    {
+        if (box_.periodic[a] && G.col(a).squaredNorm() > 0.0)
+        {
+            throw std::invalid_argument
+            (
+                "VerletList: the affine velocity gradient must not vary the"
+                " velocity along a periodic axis (its images would shear)"
+            );
+        }
+    }
+    if (!G.allFinite() || !flow.u0.allFinite())
+    {
+        throw std::invalid_argument("VerletList: non-finite linear flow");
+    }
+    nextFlow_ = flow;
+}
+
+
+fiberCore::VerletList::LinearFlow fiberCore::VerletList::fitLinearFlow
+(
+    const std::vector<Segment>& segments,
+    const std::vector<Vector3>& v,
+    const PeriodicBox& box
+)
+{
+    LinearFlow fit;
+    const std::size_t N = std::min(segments.size(), v.size());
+    if (N == 0)
+    {
+        return fit;
+    }
+    Vector3 xm = Vector3::Zero();
+    Vector3 vm = Vector3::Zero();
+    for (std::size_t k = 0; k < N; ++k)
+    {
+        xm += segments[k].x0;
+        vm += v[k];
+    }
+    xm /= double(N);
+    vm /= double(N);
+    // Normal equations G C = B on the centred positions
+    Matrix3 C = Matrix3::Zero();
+    Matrix3 B = Matrix3::Zero();
+    for (std::size_t k = 0; k < N; ++k)
+    {
+        const Vector3 dx = segments[k].x0 - xm;
+        C += dx*dx.transpose();
+        B += (v[k] - vm)*dx.transpose();
+    }
+    const double scale = C.trace();
+    std::array<bool, 3> use = {{false, false, false}};
+    for (int a = 0; a < 3; ++a)
+    {
+        use[a] = !box.periodic[a] && scale > 0.0 && C(a, a) > 1e-12*scale;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+        for (int b = 0; b < 3; ++b)
+        {
+            if (!use[a] || !use[b])
+            {
+                C(a, b) = a == b ? 1.0 : 0.0;
+            }
+        }
+        if (!use[a])
+        {
+            B.col(a).setZero();
+        }
+    }
+    fit.G = C.ldlt().solve(B.transpose()).transpose();
+    for (int a = 0; a < 3; ++a)
+    {
+        if (!use[a])
+        {
+            fit.G.col(a).setZero();
+        }
+    }
+    if (!fit.G.allFinite())
+    {
+        fit.G.setZero();
+    }
+    fit.u0 = vm - fit.G*xm;
+    return fit;
+}
+
+
+double fiberCore::VerletList::sigmaMinBound(const Matrix3& E)
+{
+    // |F d|^2 = |d|^2 + d^T M d >= (1 + lambda_min(M)) |d|^2, and
+    // lambda_min(M) >= min_i (M_ii - sum_{j != i} |M_ij|) (Gershgorin);
+    // the margin covers the rounding of M (a few ulps of its entries)
+    const Matrix3 M = E + E.transpose() + E.transpose()*E;
+    double g = HUGE_VAL;
+    for (int i = 0; i < 3; ++i)
+    {
+        double off = 0.0;
+        for (int j = 0; j < 3; ++j)
+        {
+            off += j == i ? 0.0 : std::abs(M(i, j));
+        }
+        g = std::min(g, M(i, i) - off);
+    }
+    g -= 1e-12*(1.0 + M.cwiseAbs().sum());
+    return 1.0 + g > 0.0 ? std::sqrt(1.0 + g) : 0.0;
+}
+
+
 double fiberCore::VerletList::optimalSkin
 (
     double cutoff,
@@ -100,7 +211,23 @@ double fiberCore::VerletList::largestSkin
 bool fiberCore::VerletList::unwrap(const std::vector<Segment>& segments)
 {
     const std::size_t N = segments.size();
-    const double limit2 = 0.25*skin_*skin_;
+    // The affine map of the build positions (x -> x + u0 t + E x, E =
+    // G t); with E = 0 the limit is the plain test's, 2 delta <= skin
+    const Matrix3 E = flow_.G*elapsed_;
+    const Vector3 T = flow_.u0*elapsed_;
+    const bool affine = E.squaredNorm() > 0.0 || T.squaredNorm() > 0.0;
+    double limit = 0.5*skin_;
+    if (E.squaredNorm() > 0.0)
+    {
+        limit = 0.5*(sigmaMinBound(E)*(cutoff_ + skin_) - cutoff_);
+        if (!(limit > 0.0))
+        {
+            return false;
+        }
+    }
+    const double limit2 = limit*limit;
+    const double plain2 = 0.25*skin_*skin_;
+    bool plainValid = true;
     const bool periodic = unwrapImages_
      && (box_.periodic[0] || box_.periodic[1] || box_.periodic[2]);
     if (periodic)
@@ -112,6 +239,17 @@ bool fiberCore::VerletList::unwrap(const std::vector<Segment>& segments)
     {
         Vector3 d0 = segments[k].x0 - ref0_[k];
         Vector3 d1 = segments[k].end() - ref1_[k];
+        Vector3 a0 = Vector3::Zero();
+        Vector3 a1 = Vector3::Zero();
+        if (affine)
+        {
+            // Non-affine part first, so the wraps are found on it (E has
+            // zero periodic columns: E (ref + n L) = E ref)
+            a0 = T + E*ref0_[k];
+            a1 = T + E*ref1_[k];
+            d0 -= a0;
+            d1 -= a1;
+        }
         if (periodic)
         {
             // Whole box lengths are a wrap, not a motion (exact below L/2)
@@ -133,11 +271,18 @@ bool fiberCore::VerletList::unwrap(const std::vector<Segment>& segments)
             }
             nWrapped += wrapped;
         }
+        if (affine)
+        {
+            plainValid = plainValid
+             && (d0 + a0).squaredNorm() <= plain2
+             && (d1 + a1).squaredNorm() <= plain2;
+        }
         if (d0.squaredNorm() > limit2 || d1.squaredNorm() > limit2)
         {
             return false;
         }
     }
+    nAffineReuses_ += !plainValid;
     if (nWrapped == 0)
     {
         return true;
@@ -197,6 +342,8 @@ bool fiberCore::VerletList::update
     }
 
     skin_ = nextSkin_;
+    flow_ = nextFlow_;
+    elapsed_ = 0.0;
     cells_.setRange(cutoff_ + skin_);
     cells_.findPairs(segments, ids, pairs_);
     // In index order, not the cells' order: the contact loads are summed

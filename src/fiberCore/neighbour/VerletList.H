@@ -25,6 +25,17 @@ Description
     image shift changed by (n_i - n_j) L, as an integer number of box
     lengths (bit for bit the shift a rebuild would find).
 
+    Affine reference (docs/core-contact.md section 10): with a linear flow
+    u0 + G x given by setLinearFlow(), the reference ends follow the
+    affine map x -> u0 t + F x, F = I + G t, of the build positions (t the
+    time since the build, advanced by advance(dt)), and only the
+    non-affine displacement delta = x - u0 t - F x_build counts. For any F, two axis points are at least
+    sigma_min(F) |d_build| - 2 delta_max apart, so the list stays exact
+    while 2 delta_max <= sigma(F) (cutoff + skin) - cutoff, sigma a
+    Gershgorin lower bound of sigma_min(F). G must vanish on the periodic
+    axes' columns (F maps each image shift onto itself), else
+    setLinearFlow() throws. u0 = 0, G = 0 (the default) is the plain skin/2 test.
+
     Skin: fixed at construction, or changed by setSkin() for the next
     build; optimalSkin() is the cost rule of docs/core-contact.md section
     10 (a rebuild every s/(2 Delta) steps against a list that grows with
@@ -76,6 +87,46 @@ public:
 
     //- Skin [m] (> 0) of the next build (the current list keeps its own)
     void setSkin(double skin);
+
+    //- Advance the affine reference's time since the build by dt [s]
+    void advance(double dt)
+    {
+        elapsed_ += dt;
+    }
+
+    //- A linear velocity field u0 + G x [m/s]
+    struct LinearFlow
+    {
+        Vector3 u0 = Vector3::Zero();
+        Matrix3 G = Matrix3::Zero();
+    };
+
+    //- The linear flow the reference ends of the next build follow
+    //  (G(i, j) = du_i/dx_j); G's columns on periodic axes must be zero
+    void setLinearFlow(const LinearFlow& flow);
+
+    //- Least-squares fit of u0 + G x to the velocities v[k] at the
+    //  segments' first ends, over the non-periodic axes only (G's periodic
+    //  columns are zero); an axis without spread gets a zero column
+    static LinearFlow fitLinearFlow
+    (
+        const std::vector<Segment>& segments,
+        const std::vector<Vector3>& v,
+        const PeriodicBox& box
+    );
+
+    //- Lower bound of the smallest singular value of F = I + E (E the
+    //  affine deformation since the build): Gershgorin on
+    //  F^T F - I = E + E^T + E^T E, less a rounding margin; 0 when F may
+    //  be singular
+    static double sigmaMinBound(const Matrix3& E);
+
+    //- Number of updates that reused the list thanks to the affine map
+    //  (the plain skin/2 test alone would have rebuilt)
+    long nAffineReuses() const
+    {
+        return nAffineReuses_;
+    }
 
     //- Skin of the current list [m]
     double skin() const
@@ -172,6 +223,10 @@ private:
     bool unwrapImages_ = true;
     int nBuilds_ = 0;
     long nWraps_ = 0;
+    long nAffineReuses_ = 0;
+    LinearFlow flow_;
+    LinearFlow nextFlow_;
+    double elapsed_ = 0.0;
     std::vector<NeighbourPair> pairs_;
     std::vector<Vector3> ref0_;
     std::vector<Vector3> ref1_;

@@ -5,7 +5,9 @@
 # inside the cut-off every 7 steps; check.py compares each with an O(N^2)
 # brute-force search over all periodic images. The same run with the fixed
 # skin 0.5 a must end bit for bit where skin auto ends (pairs sorted by
-# (i, j): the skin changes the cost, never the forces). Negative check: a
+# (i, j): the skin changes the cost, never the forces); skin auto reuses
+# the list relative to the fitted linear flow (the default), the fixed-skin
+# run takes the plain displacement test. Negative check: a
 # frozen list (never rebuilt, test hook) must miss pairs.
 . "$(dirname "$0")/../caseFunctions.sh" "$1"
 
@@ -28,7 +30,11 @@ runCase()
 runCase auto auto 1
 "$PYTHON" "$testDir/check.py" auto/dump || fail "check.py (skin auto)"
 
+# (the reference run also takes the plain rebuild test, without the affine
+# flow: the list's history must not reach the fields either)
+export FIBERFOAM_NEIGHBOUR_NOAFFINE=1
 runCase fixed 1e-4 1
+unset FIBERFOAM_NEIGHBOUR_NOAFFINE
 "$PYTHON" - <<'PYEOF' || fail "skin auto and skin 0.5 a end differently"
 import filecmp, glob, sys
 a = sorted(glob.glob("auto/2/lagrangian/fiberCloud/*"))

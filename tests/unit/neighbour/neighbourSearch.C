@@ -463,3 +463,176 @@ TEST(verletList, skinRule)
     EXPECT_DOUBLE_EQ(list.skin(), 0.3);
     EXPECT_THROW(list.setSkin(0.0), std::invalid_argument);
 }
+
+
+namespace
+{
+
+// Simple shear u_x = gdot (y - 3) in a box periodic in x and z (walls in
+// y), every segment carried by the flow (its first end affinely, its axis
+// rotated with F and renormalised) plus a small random walk; fibers wrap
+// into the box in x. Both lists must equal brute force at every step.
+struct ShearRun
+{
+    int nBuilds;
+    long nWraps;
+    long nAffineReuses;
+    int nContacts;
+    int nMissed;
+};
+
+ShearRun shearSequence
+(
+    bool affine,
+    double jitter,
+    bool frozen,
+    unsigned seed,
+    bool aligned = false,
+    int nSteps = 150
+)
+{
+    const PeriodicBox box = makeBox(Vector3(6, 6, 6), true, false, true);
+    std::mt19937 gen(seed);
+    Configuration c = randomFibers(gen, 60, 4, l, a, box.length);
+    if (aligned)
+    {
+        // Axes along x or z, which simple shear maps onto themselves:
+        // the motion is then exactly affine
+        for (std::size_t k = 0; k < c.segments.size(); ++k)
+        {
+            c.segments[k].p = k % 2 ? Vector3(1, 0, 0) : Vector3(0, 0, 1);
+        }
+    }
+    const double gdt = 0.004;
+    VerletList::LinearFlow flow;
+    flow.G(0, 1) = gdt;         // per unit time, dt = 1
+    flow.u0 = -flow.G*Vector3(0, 3, 0);
+    const Matrix3& G = flow.G;
+    VerletList list(cutoff, skin, box, 1);
+    if (affine)
+    {
+        list.setLinearFlow(flow);
+    }
+    std::vector<NeighbourPair> contacts;
+    ShearRun r{0, 0, 0, 0, 0};
+    for (int step = 0; step < nSteps; ++step)
+    {
+        list.update(c.segments, c.ids);
+        list.freeze(frozen);
+        list.contactPairs(c.segments, contacts);
+        const std::set<PairKey> found = keys(contacts, box);
+        const std::set<PairKey> ref = bruteForcePairs(c.segments, c.ids, cutoff, box, 1);
+        for (const PairKey& k : ref)
+        {
+            r.nMissed += !found.count(k);
+        }
+        if (!frozen)
+        {
+            EXPECT_EQ(found, ref) << "step " << step;
+        }
+        r.nContacts += static_cast<int>(ref.size());
+        if (jitter > 0.0)
+        {
+            moveRandomly(gen, c, jitter, 0.001, box, false);
+        }
+        const Matrix3 F = Matrix3::Identity() + G;
+        for (Segment& s : c.segments)
+        {
+            s.x0 += G*(s.x0 - Vector3(0, 3, 0));
+            s.p = (F*s.p).normalized();
+        }
+        std::size_t k = 0;
+        while (k < c.segments.size())
+        {
+            const int f = c.ids[k].fiber;
+            const double w =
+                -box.length[0]*std::floor(c.segments[k].x0[0]/box.length[0]);
+            for (; k < c.segments.size() && c.ids[k].fiber == f; ++k)
+            {
+                c.segments[k].x0[0] += w;
+            }
+        }
+        list.advance(1.0);
+    }
+    r.nBuilds = list.nBuilds();
+    r.nWraps = list.nWraps();
+    r.nAffineReuses = list.nAffineReuses();
+    return r;
+}
+
+} // End anonymous namespace
+
+
+TEST(verletList, affineShearNeedsFewerBuilds)
+{
+    // Walls at y = 0, 6 move by gdot dt 3 = 0.012 = 0.12 skin per step:
+    // the plain test rebuilds every ~4 steps, the affine one only for the
+    // non-affine walk and the shrinking sigma_min(F) (strain ~ skin/c)
+    const ShearRun plain = shearSequence(false, skin/40.0, false, 31);
+    const ShearRun affine = shearSequence(true, skin/40.0, false, 31);
+    EXPECT_EQ(plain.nContacts, affine.nContacts);
+    EXPECT_GT(affine.nContacts, 5*150);
+    EXPECT_GT(affine.nWraps, 20);
+    EXPECT_EQ(plain.nAffineReuses, 0);
+    EXPECT_GT(affine.nAffineReuses, 50);
+    EXPECT_GT(plain.nBuilds, 25);
+    EXPECT_LT(2*affine.nBuilds, plain.nBuilds);
+}
+
+TEST(verletList, affineListRebuildsForTheAffineApproach)
+{
+    // Purely affine motion (axes along x or z, no random walk): the
+    // non-affine displacement is rounding only, so only the sigma_min(F)
+    // bound can trigger a build. It allows a strain of about 1 - (c/(c +
+    // s))^2 = 0.47 per list; strain 1 over 250 steps needs 3 builds. A list
+    // that ignored the affine approach would never rebuild and miss
+    // contacts, which brute force would catch at every step
+    const ShearRun pure = shearSequence(true, 0.0, false, 32, true, 250);
+    EXPECT_EQ(pure.nBuilds, 3);
+    EXPECT_GT(pure.nAffineReuses, 200);
+    EXPECT_GT(pure.nContacts, 5*250);
+    EXPECT_EQ(pure.nMissed, 0);
+    // Negative control: the same motion with the list frozen after its
+    // first build misses contacts
+    const ShearRun frozen = shearSequence(true, 0.0, true, 32, true, 250);
+    EXPECT_EQ(frozen.nBuilds, 1);
+    EXPECT_GT(frozen.nMissed, 10);
+}
+
+TEST(verletList, affineBoundsAndFit)
+{
+    // sigma_min(I + gamma e_x e_y) = sqrt(1 + g^2/2 - g sqrt(1 + g^2/4));
+    // the Gershgorin bound sqrt(1 - gamma) lies below it, within O(g^2)
+    for (const double g : {1e-3, 0.05, 0.3})
+    {
+        Matrix3 E = Matrix3::Zero();
+        E(0, 1) = g;
+        const double exact = std::sqrt(1 + 0.5*g*g - g*std::sqrt(1 + 0.25*g*g));
+        const double bound = VerletList::sigmaMinBound(E);
+        EXPECT_LE(bound, exact);
+        EXPECT_GT(bound, exact - g*g);
+    }
+    EXPECT_EQ(VerletList::sigmaMinBound(Matrix3::Identity()*-1.0), 0.0);
+    // A velocity varying along a periodic axis would shear the images
+    const PeriodicBox box = makeBox(Vector3(6, 6, 6), true, false, true);
+    VerletList list(cutoff, skin, box, 1);
+    Matrix3 bad = Matrix3::Zero();
+    bad(1, 0) = 1.0;
+    VerletList::LinearFlow badFlow;
+    badFlow.G = bad;
+    EXPECT_THROW(list.setLinearFlow(badFlow), std::invalid_argument);
+    // The fit recovers a linear field over the non-periodic axis only
+    std::mt19937 gen(33);
+    const Configuration c = randomFibers(gen, 30, 4, l, a, box.length);
+    std::vector<Vector3> v;
+    for (const Segment& s : c.segments)
+    {
+        v.push_back(Vector3(0.5 + 2.0*s.x0[1], -1.0, 0.25*s.x0[1]));
+    }
+    const VerletList::LinearFlow fit = VerletList::fitLinearFlow(c.segments, v, box);
+    EXPECT_NEAR(fit.G(0, 1), 2.0, 1e-12);
+    EXPECT_NEAR(fit.G(2, 1), 0.25, 1e-12);
+    EXPECT_NEAR(fit.u0[0], 0.5, 1e-11);
+    EXPECT_NEAR(fit.u0[1], -1.0, 1e-12);
+    EXPECT_EQ(fit.G.col(0).norm() + fit.G.col(2).norm(), 0.0);
+}
