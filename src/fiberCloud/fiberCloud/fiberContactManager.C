@@ -187,6 +187,12 @@ void Foam::fiberContactManager::readTestHooks()
             << " neighbour list's rebuild test ignores the affine flow"
             << endl;
     }
+    else
+    {
+        Info<< "fiberCloud " << cloudName_ << ": the neighbour list is"
+            << " reused while the segments' motion relative to the fitted"
+            << " linear flow allows (docs/core-contact.md section 10)" << endl;
+    }
     const char* freeze = std::getenv("FIBERFOAM_NEIGHBOUR_FREEZE");
     if (freeze && std::string(freeze) == "1")
     {
@@ -325,12 +331,6 @@ void Foam::fiberContactManager::start
         << par.ev.overlapUnderLoad(10*par.ev.Aev, aMax) << " m" << nl
         << endl;
     readTestHooks();
-    if (affine_)
-    {
-        Info<< "fiberCloud " << cloudName_ << ": the neighbour list is"
-            << " reused while the segments' motion relative to the fitted"
-            << " linear flow allows (docs/core-contact.md section 10)" << endl;
-    }
 }
 
 
