@@ -462,11 +462,11 @@ void Foam::fiberChainMap::makePlanes()
     const labelUList& nei = mesh_.faceNeighbour();
     const vectorField& Cf = mesh_.faceCentres();
     const vectorField& Sf = mesh_.faceAreas();
-    planeStart_.resize(cells.size() + 1);
+    cellWalk_.resize(cells.size());
     planes_.clear();
     forAll(cells, celli)
     {
-        planeStart_[celli] = label(planes_.size());
+        cellWalk_[celli].begin = label(planes_.size());
         for (const label facei : cells[celli])
         {
             const bool owner = own[facei] == celli;
@@ -476,21 +476,70 @@ void Foam::fiberChainMap::makePlanes()
                 ? (owner ? nei[facei] : own[facei]) : -1;
             planes_.push_back({n, n & Cf[facei], next});
         }
+        cellWalk_[celli].end = label(planes_.size());
+        makeInnerBox(celli);
     }
-    planeStart_[cells.size()] = label(planes_.size());
+}
+
+
+void Foam::fiberChainMap::makeInnerBox(const label celli)
+{
+    // The cell's point bounding box, made symmetric about the cell centre
+    // C (half-widths h) and scaled by s so that for every face plane
+    // max over the box of n & x = (n & C) + s sum_j |n_j| h_j <= d - m.
+    // The margin m = 1e-9 (|C| + |h|) is far above the round-off of the
+    // walk's (n & c) - d (a few ulp of |c|) and of the box's own bounds,
+    // so a point the box holds is one the plane scan finds behind every
+    // plane: the walk's result is unchanged, bit for bit
+    cellWalk& w = cellWalk_[celli];
+    const point& C = mesh_.cellCentres()[celli];
+    const boundBox bb(mesh_.points(), mesh_.cellPoints()[celli], false);
+    const vector h = min(C - bb.min(), bb.max() - C);
+    const scalar m = 1e-9*(mag(C) + mag(h));
+    scalar s = 1;
+    for (label j = w.begin; j < w.end; ++j)
+    {
+        const facePlane& q = planes_[j];
+        const scalar den =
+            mag(q.n.x())*h.x() + mag(q.n.y())*h.y() + mag(q.n.z())*h.z();
+        const scalar room = q.d - (q.n & C) - m;
+        s = den > 0 ? min(s, room/den) : (room < 0 ? -1 : s);
+    }
+    if (s > 0 && cmptMin(h) >= 0)
+    {
+        w.lo = C - s*h;
+        w.hi = C + s*h;
+    }
+    else
+    {
+        // No box (C on or beyond a plane: a warped cell): never holds
+        w.lo = point::uniform(GREAT);
+        w.hi = point::uniform(-GREAT);
+    }
 }
 
 
 Foam::label Foam::fiberChainMap::walk(label celli, const point& c) const
 {
     // Through the face whose plane c lies farthest beyond, until c is
-    // behind every face plane of the cell (a convex cell holds it)
+    // behind every face plane of the cell (a convex cell holds it). The
+    // inner box first: most centres stay well inside their cell
     for (label it = 0; it < maxWalk; ++it)
     {
+        const cellWalk& w = cellWalk_[celli];
+        if
+        (
+            c.x() >= w.lo.x() && c.x() <= w.hi.x()
+         && c.y() >= w.lo.y() && c.y() <= w.hi.y()
+         && c.z() >= w.lo.z() && c.z() <= w.hi.z()
+        )
+        {
+            return celli;
+        }
         const facePlane* out = nullptr;
         scalar beyond = 0;
-        const facePlane* e = planes_.data() + planeStart_[celli + 1];
-        const facePlane* q = planes_.data() + planeStart_[celli];
+        const facePlane* e = planes_.data() + w.end;
+        const facePlane* q = planes_.data() + w.begin;
         for (; q < e; ++q)
         {
             const scalar dOut = (q->n & c) - q->d;

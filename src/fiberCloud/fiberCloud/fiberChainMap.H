@@ -173,7 +173,7 @@ class fiberChainMap
             labelList cell_;
 
             //- The walk's face planes, contiguous per cell: cell c's are
-            //  planes_[planeStart_[c] .. planeStart_[c+1]-1]
+            //  planes_[cellWalk_[c].begin .. cellWalk_[c].end-1]
             struct facePlane
             {
                 vector n;       //!< unit normal out of the cell
@@ -182,9 +182,21 @@ class fiberChainMap
             };
             std::vector<facePlane> planes_;
 
+            //- Per cell, the walk's first read: an axis-aligned box inside
+            //  every one of its face planes with a margin (a point in it is
+            //  behind them all, as the plane scan would find) and its
+            //  planes' range [begin, end) in planes_
+            struct cellWalk
+            {
+                point lo;
+                point hi;
+                label begin;
+                label end;
+            };
+            std::vector<cellWalk> cellWalk_;
+
             //- The mesh's bounding box: a point outside is in no cell
             boundBox bounds_;
-            std::vector<label> planeStart_;
 
             //- Counters: segment walks, findCell fallbacks, fiber steps on
             //  the particle path, syncs of all particles
@@ -271,8 +283,11 @@ class fiberChainMap
             const int h
         );
 
-        //- Fill planes_ (persistent path)
+        //- Fill planes_ and cellWalk_ (persistent path)
         void makePlanes();
+
+        //- Cell celli's inner box (makePlanes)
+        void makeInnerBox(const label celli);
 
         //- The cell holding point c, by a face-neighbour walk from cell
         //  celli: -1 beyond a boundary face, -2 not found in maxWalk steps
