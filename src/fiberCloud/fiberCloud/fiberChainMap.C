@@ -464,6 +464,7 @@ void Foam::fiberChainMap::makePlanes()
     const vectorField& Sf = mesh_.faceAreas();
     cellWalk_.resize(cells.size());
     planes_.clear();
+    planes_.reserve(2*mesh_.nInternalFaces() + mesh_.nBoundaryFaces());
     forAll(cells, celli)
     {
         cellWalk_[celli].begin = label(planes_.size());
@@ -605,6 +606,50 @@ void Foam::fiberChainMap::place
     else
     {
         s.track(c - s.position(), 0);
+    }
+}
+
+
+void Foam::fiberChainMap::prefetchWalks(const int o) const
+{
+    // Hints only: no result depends on them
+    const int n = fibers_.nFibers();
+    if (o + 3 < n)
+    {
+        const int g = fiberInOrder(o + 3);
+        const int k0 = fibers_.segBegin(g);
+        __builtin_prefetch(fibers_.x.data() + fibers_.hingeBegin(g));
+        __builtin_prefetch(fibers_.p.data() + k0);
+        __builtin_prefetch(fibers_.l.data() + k0);
+        __builtin_prefetch(cell_.cdata() + k0);
+    }
+    for (int ahead = 1; ahead <= 2; ++ahead)
+    {
+        if (o + ahead >= n)
+        {
+            break;
+        }
+        const int g = fiberInOrder(o + ahead);
+        const int k0 = fibers_.segBegin(g);
+        const int k1 = k0 + fibers_.nSegments(g);
+        for (int k = k0; k < k1; ++k)
+        {
+            if (cell_[k] < 0 || cell_[k] >= label(cellWalk_.size()))
+            {
+                continue;
+            }
+            const cellWalk& w = cellWalk_[cell_[k]];
+            if (ahead == 2)
+            {
+                __builtin_prefetch(&w);
+            }
+            else
+            {
+                const facePlane* q = planes_.data() + w.begin;
+                __builtin_prefetch(q);
+                __builtin_prefetch(q + 3);
+            }
+        }
     }
 }
 
@@ -1025,6 +1070,10 @@ Foam::label Foam::fiberChainMap::scatter
     {
         const int f = fiberInOrder(o);
         const bool remote = straddle_ && straddle_->remote(f);
+        if (!all)
+        {
+            prefetchWalks(o);
+        }
         if (!remote && !all && walkFiber(f))
         {
             // Inside the mesh: the particles wait for the next sync

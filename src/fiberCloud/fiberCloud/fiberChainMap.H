@@ -302,6 +302,11 @@ class fiberChainMap
         //  (c, celli) only (persistent path)
         void place(fiberSegment& s, const point& c, const label celli) const;
 
+        //- Prefetch what the walks of the fibers after order position o
+        //  read (their state and cells: 3 ahead; boxes: 2; planes: 1), so
+        //  that their cache misses overlap the current fiber's work
+        void prefetchWalks(const int o) const;
+
         //- Persistent path: the new cells of fiber f's segment centres
         //  into cell_ (false, nothing changed: a centre beyond a boundary)
         bool walkFiber(const int f);
