@@ -173,7 +173,7 @@ class fiberChainMap
             labelList cell_;
 
             //- The walk's face planes, contiguous per cell: cell c's are
-            //  planes_[planeStart_[c] .. planeStart_[c+1]-1]
+            //  planes_[cellWalk_[c].begin .. cellWalk_[c].end-1]
             struct facePlane
             {
                 vector n;       //!< unit normal out of the cell
@@ -182,9 +182,21 @@ class fiberChainMap
             };
             std::vector<facePlane> planes_;
 
+            //- Per cell, the walk's first read: an axis-aligned box inside
+            //  every one of its face planes with a margin (a point in it is
+            //  behind them all, as the plane scan would find) and its
+            //  planes' range [begin, end) in planes_
+            struct cellWalk
+            {
+                point lo;
+                point hi;
+                label begin;
+                label end;
+            };
+            std::vector<cellWalk> cellWalk_;
+
             //- The mesh's bounding box: a point outside is in no cell
             boundBox bounds_;
-            std::vector<label> planeStart_;
 
             //- Counters: segment walks, findCell fallbacks, fiber steps on
             //  the particle path, syncs of all particles
@@ -271,8 +283,11 @@ class fiberChainMap
             const int h
         );
 
-        //- Fill planes_ (persistent path)
+        //- Fill planes_ and cellWalk_ (persistent path)
         void makePlanes();
+
+        //- Cell celli's inner box (makePlanes)
+        void makeInnerBox(const label celli);
 
         //- The cell holding point c, by a face-neighbour walk from cell
         //  celli: -1 beyond a boundary face, -2 not found in maxWalk steps
@@ -286,6 +301,11 @@ class fiberChainMap
         //- Put particle s at c in cell celli, its position a function of
         //  (c, celli) only (persistent path)
         void place(fiberSegment& s, const point& c, const label celli) const;
+
+        //- Prefetch what the walks of the fibers after order position o
+        //  read (their state and cells: 3 ahead; boxes: 2; planes: 1), so
+        //  that their cache misses overlap the current fiber's work
+        void prefetchWalks(const int o) const;
 
         //- Persistent path: the new cells of fiber f's segment centres
         //  into cell_ (false, nothing changed: a centre beyond a boundary)
