@@ -43,18 +43,22 @@ cd "$base" || fail "cannot enter $base"
 # display number; ParaView needs an X server for its render window). A
 # render window that cannot reach the X server (Xvfb lost under load, or a
 # display number raced by another xvfb-run on the machine) is retried, up
-# to three tries; any other failure fails at once
+# to four tries; any other failure fails at once
 render()
 {
-    local name="${1##*/}" try
-    for try in 1 2 3
+    local name="${1##*/}" try server="-a"
+    for try in 1 2 3 4
     do
-        if xvfb-run -a -s "-screen 0 1024x768x24" pvpython "$testDir/render.py" "$1" "$2" "$3" \
+        # shellcheck disable=SC2086
+        if xvfb-run $server -s "-screen 0 1024x768x24" pvpython "$testDir/render.py" "$1" "$2" "$3" \
             >"log.pvpython.$name" 2>&1
         then
             return 0
         fi
-        grep -q "bad X server connection\|cannot open display" "log.pvpython.$name" || break
+        grep -q "bad X server connection\|cannot open display\|Xvfb failed to start" "log.pvpython.$name" || break
+        # (-a takes the lowest free number, which a concurrent xvfb-run
+        # races for too: the next tries take a random one)
+        server="-n $((200 + RANDOM % 700))"
         echo "paraviewRender: no X server connection for $name (try $try), retrying"
         sleep 2
     done
