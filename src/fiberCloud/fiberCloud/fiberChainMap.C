@@ -122,6 +122,29 @@ void Foam::fiberChainMap::readChain(const label fiberId, const word& cloudName)
 }
 
 
+void Foam::fiberChainMap::readRates(const label i, const int k)
+{
+    // Rates and AB2 history of chain segment i into FiberSet segment k, in
+    // the chain's reference frame (rotated where the chain was unwrapped)
+    const fiberSegment& s = *chain_[i];
+    if (xform_[i] >= 0)
+    {
+        const periodicTransform& T = shifts_[xform_[i]];
+        fibers_.v[k] = toEigen(T.rotate(s.v()));
+        fibers_.w[k] = toEigen(T.rotate(s.w()));
+        fibers_.vHist[k] = toEigen(T.rotate(s.vHist()));
+        fibers_.wHist[k] = toEigen(T.rotate(s.wHist()));
+    }
+    else
+    {
+        fibers_.v[k] = toEigen(s.v());
+        fibers_.w[k] = toEigen(s.w());
+        fibers_.vHist[k] = toEigen(s.vHist());
+        fibers_.wHist[k] = toEigen(s.wHist());
+    }
+}
+
+
 bool Foam::fiberChainMap::projectDirections
 (
     const label fiberId,
@@ -258,21 +281,7 @@ void Foam::fiberChainMap::addChain
     {
         const fiberSegment& s = *chain_[i];
         const int k = k0 + i;
-        if (xform_[i] >= 0)
-        {
-            const periodicTransform& T = shifts_[xform_[i]];
-            fibers_.v[k] = toEigen(T.rotate(s.v()));
-            fibers_.w[k] = toEigen(T.rotate(s.w()));
-            fibers_.vHist[k] = toEigen(T.rotate(s.vHist()));
-            fibers_.wHist[k] = toEigen(T.rotate(s.wHist()));
-        }
-        else
-        {
-            fibers_.v[k] = toEigen(s.v());
-            fibers_.w[k] = toEigen(s.w());
-            fibers_.vHist[k] = toEigen(s.vHist());
-            fibers_.wHist[k] = toEigen(s.wHist());
-        }
+        readRates(i, k);
         segs_.push_back(chain_[i]);
         toPlane_.push_back(toPlane);
         family_.push_back(s.family());
@@ -995,21 +1004,7 @@ void Foam::fiberChainMap::regather
         fibers_.p[k] = unitDirection(dirs_[i]);
         fibers_.l[k] = lengths_[i];
         fibers_.x[h + 1] = fibers_.x[h] + lengths_[i]*fibers_.p[k];
-        if (xform_[i] >= 0)
-        {
-            const periodicTransform& T = shifts_[xform_[i]];
-            fibers_.v[k] = toEigen(T.rotate(s.v()));
-            fibers_.w[k] = toEigen(T.rotate(s.w()));
-            fibers_.vHist[k] = toEigen(T.rotate(s.vHist()));
-            fibers_.wHist[k] = toEigen(T.rotate(s.wHist()));
-        }
-        else
-        {
-            fibers_.v[k] = toEigen(s.v());
-            fibers_.w[k] = toEigen(s.w());
-            fibers_.vHist[k] = toEigen(s.vHist());
-            fibers_.wHist[k] = toEigen(s.wHist());
-        }
+        readRates(i, k);
         family_[k] = s.family();
         familyIndex_[k] = s.familyIndex();
         cell_[k] = s.cell();

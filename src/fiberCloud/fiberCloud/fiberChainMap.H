@@ -235,6 +235,10 @@ class fiberChainMap
         //  lengths_
         void readChain(const label fiberId, const word& cloudName);
 
+        //- Rates and AB2 history of chain segment i into FiberSet
+        //  segment k (rotated where the chain was unwrapped)
+        void readRates(const label i, const int k);
+
         //- The first segment of chain_ whose particle is at its centre
         label referenceSegment() const;
 
