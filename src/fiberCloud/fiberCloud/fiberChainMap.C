@@ -11,6 +11,7 @@
 #include "fiberStraddle.H"
 #include "cyclicPolyPatch.H"
 #include <algorithm>
+#include <cstdlib>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -45,6 +46,7 @@ Foam::fiberChainMap::fiberChainMap(const fvMesh& mesh, const bool persistent)
     persistent_(persistent && cmptMin(mesh.solutionD()) > 0),
     fullGather_(true),
     moveAll_(false),
+    wrap_(false),
     nWalks_(0),
     nFallbacks_(0),
     nParticleSteps_(0),
@@ -56,6 +58,14 @@ Foam::fiberChainMap::fiberChainMap(const fvMesh& mesh, const bool persistent)
         isOutlet_[patchi] =
             mesh.boundaryMesh()[patchi].type() == polyPatch::typeName;
     }
+    // Serial, translations only: fibers across a cyclic pair walk through
+    // it (in parallel the owner layer locates fibers across processors by
+    // their unwrapped centres; a rotational image also turns the vectors)
+    // (FIBERFOAM_CYCLIC_PARTICLEPATH=1: the particle path there, as
+    // before: for comparisons, tests/cases/cyclicPersistent)
+    wrap_ =
+        persistent_ && shifts_.size() && !rotational_ && !Pstream::parRun()
+     && !std::getenv("FIBERFOAM_CYCLIC_PARTICLEPATH");
     if (persistent_)
     {
         makePlanes();
@@ -471,6 +481,7 @@ void Foam::fiberChainMap::makePlanes()
     const labelUList& nei = mesh_.faceNeighbour();
     const vectorField& Cf = mesh_.faceCentres();
     const vectorField& Sf = mesh_.faceAreas();
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
     cellWalk_.resize(cells.size());
     planes_.clear();
     planes_.reserve(2*mesh_.nInternalFaces() + mesh_.nBoundaryFaces());
@@ -482,8 +493,16 @@ void Foam::fiberChainMap::makePlanes()
             const bool owner = own[facei] == celli;
             const vector n =
                 (owner ? 1 : -1)*Sf[facei]/(mag(Sf[facei]) + VSMALL);
-            const label next = facei < mesh_.nInternalFaces()
+            label next = facei < mesh_.nInternalFaces()
                 ? (owner ? nei[facei] : own[facei]) : -1;
+            const label patchi =
+                next < 0 && wrap_ ? pbm.whichPatch(facei) : -1;
+            if (patchi >= 0 && isA<cyclicPolyPatch>(pbm[patchi]))
+            {
+                const cyclicPolyPatch& cpp =
+                    refCast<const cyclicPolyPatch>(pbm[patchi]);
+                next = -2 - cpp.neighbPatch().faceCells()[facei - cpp.start()];
+            }
             planes_.push_back({n, n & Cf[facei], next});
         }
         cellWalk_[celli].end = label(planes_.size());
@@ -529,7 +548,12 @@ void Foam::fiberChainMap::makeInnerBox(const label celli)
 }
 
 
-Foam::label Foam::fiberChainMap::walk(label celli, const point& c) const
+Foam::label Foam::fiberChainMap::walk
+(
+    label celli,
+    const point& c,
+    label* exitNext
+) const
 {
     // Through the face whose plane c lies farthest beyond, until c is
     // behind every face plane of the cell (a convex cell holds it). The
@@ -565,6 +589,10 @@ Foam::label Foam::fiberChainMap::walk(label celli, const point& c) const
         }
         if (out->next < 0)
         {
+            if (exitNext)
+            {
+                *exitNext = out->next;
+            }
             return -1;
         }
         celli = out->next;
@@ -680,6 +708,7 @@ bool Foam::fiberChainMap::walkFiber(const int f)
         }
     }
     newCells_.resize(N);
+    newImages_.resize(N);
     for (label i = 0; i < N; ++i)
     {
         const int k = k0 + i;
@@ -688,25 +717,153 @@ bool Foam::fiberChainMap::walkFiber(const int f)
             toFoam(fibers_.x[h0 + i]) + 0.5*fibers_.l[k]*toFoam(fibers_.p[k])
         );
         ++nWalks_;
-        label celli = walk(cell_[k], c);
-        if (celli == -2)
+        label img = wrap_ ? image_[k] : -1;
+        label exitNext = -1;
+        label celli = walk(cell_[k], image(c, img), &exitNext);
+        if (celli == -1 && exitNext <= -2)
+        {
+            // Through a cyclic face (wrap_): into the image across it
+            celli = wrapThrough(c, -2 - exitNext, img);
+        }
+        else if (celli == -2)
         {
             // A warped or concave cell: the octree
             ++nFallbacks_;
-            celli = mesh_.findCell(c);
+            celli = mesh_.findCell(image(c, img));
         }
         if (celli < 0)
         {
             return false;
         }
         newCells_[i] = celli;
+        newImages_[i] = img;
+    }
+    // (segment 0 beyond a cyclic: the next gather moves the chain to its
+    // image, moveChainToImage; here only whether the others' images then
+    // are transforms of shifts_, else the particle path)
+    for (label i = 1; wrap_ && newImages_[0] >= 0 && i < N; ++i)
+    {
+        label rel = -1;
+        if (!relativeImage(newImages_[i], newImages_[0], rel))
+        {
+            return false;
+        }
     }
     for (label i = 0; i < N; ++i)
     {
         cell_[k0 + i] = newCells_[i];
     }
+    if (wrap_)
+    {
+        for (label i = 0; i < N; ++i)
+        {
+            image_[k0 + i] = newImages_[i];
+        }
+    }
     live_[f] = 0;
     return true;
+}
+
+
+Foam::label Foam::fiberChainMap::wrapThrough
+(
+    const point& c,
+    const label across,
+    label& img
+) const
+{
+    label celli = locate(c, across);
+    img = -1;
+    forAll(shifts_, j)
+    {
+        if (celli >= 0)
+        {
+            break;
+        }
+        celli = locate(shifts_[j].map(c), across);
+        img = j;
+    }
+    if (celli < 0)
+    {
+        img = -1;
+    }
+    return celli;
+}
+
+
+void Foam::fiberChainMap::findImages(const int f)
+{
+    // The transform whose image of the unwrapped centre is nearest the
+    // particle (at its centre's image: a gather reads current particles)
+    const int k0 = fibers_.segBegin(f);
+    const int h0 = fibers_.hingeBegin(f);
+    for (int i = 0; i < fibers_.nSegments(f); ++i)
+    {
+        const int k = k0 + i;
+        const point c
+        (
+            toFoam(fibers_.x[h0 + i]) + 0.5*fibers_.l[k]*toFoam(fibers_.p[k])
+        );
+        const point& at = segs_[k]->position();
+        label best = -1;
+        scalar dBest = magSqr(c - at);
+        forAll(shifts_, j)
+        {
+            const scalar d = magSqr(shifts_[j].map(c) - at);
+            if (d < dBest)
+            {
+                dBest = d;
+                best = j;
+            }
+        }
+        image_[k] = best;
+    }
+}
+
+
+bool Foam::fiberChainMap::relativeImage
+(
+    const label img,
+    const label img0,
+    label& rel
+) const
+{
+    // The transform s_img - s_img0 (translations), if shifts_ has it
+    const vector t =
+        (img < 0 ? vector::zero : shifts_[img].s) - shifts_[img0].s;
+    const scalar tol = 1e-9*magSqr(shifts_[img0].s);
+    if (magSqr(t) <= tol)
+    {
+        rel = -1;
+        return true;
+    }
+    forAll(shifts_, j)
+    {
+        if (magSqr(shifts_[j].s - t) <= tol)
+        {
+            rel = j;
+            return true;
+        }
+    }
+    return false;
+}
+
+
+void Foam::fiberChainMap::moveChainToImage(const int f)
+{
+    // As the gather from the particles moves a fiber whose segment 0
+    // crossed: its first hinge through segment 0's transform, the chain
+    // rebuilt from it (regather); the others' images relative to it
+    const int k0 = fibers_.segBegin(f);
+    const label img0 = image_[k0];
+    for (int i = 1; i < fibers_.nSegments(f); ++i)
+    {
+        relativeImage(image_[k0 + i], img0, image_[k0 + i]);
+    }
+    image_[k0] = -1;
+    const int h0 = fibers_.hingeBegin(f);
+    fibers_.x[h0] = toEigen(shifts_[img0].map(toFoam(fibers_.x[h0])));
+    fibers_.rebuildHinges(f);
 }
 
 
@@ -765,11 +922,22 @@ void Foam::fiberChainMap::syncParticles()
             {
                 const int k = k0 + i;
                 writeSegment(f, i, k);
+                // (beyond a cyclic: at its centre's image, with its hinge,
+                // as the particle path relocates it)
+                const label img = wrap_ ? image_[k] : -1;
+                if (img >= 0)
+                {
+                    segs_[k]->hinge() = shifts_[img].map(segs_[k]->hinge());
+                }
                 place
                 (
                     *segs_[k],
-                    toFoam(fibers_.x[h0 + i])
-                  + 0.5*fibers_.l[k]*toFoam(fibers_.p[k]),
+                    image
+                    (
+                        toFoam(fibers_.x[h0 + i])
+                      + 0.5*fibers_.l[k]*toFoam(fibers_.p[k]),
+                        img
+                    ),
                     cell_[k]
                 );
             }
@@ -954,6 +1122,11 @@ void Foam::fiberChainMap::gatherAll
     {
         cell_[k] = segs_[k]->cell();
     }
+    image_.assign(segs_.size(), -1);
+    for (int f = 0; wrap_ && f < fibers_.nFibers(); ++f)
+    {
+        findImages(f);
+    }
     if (straddle_)
     {
         straddle_->afterGather();  // parallel hook (fiberStraddle.H)
@@ -1009,6 +1182,10 @@ void Foam::fiberChainMap::regather
         familyIndex_[k] = s.familyIndex();
         cell_[k] = s.cell();
     }
+    if (wrap_)
+    {
+        findImages(f);
+    }
     fibers_.hasHistory[f] = chain_[0]->hasHistory() ? 1 : 0;
     fibers_.material[f].d = chain_[0]->diameter();
     fibers_.material[f].E = E;
@@ -1038,6 +1215,10 @@ void Foam::fiberChainMap::gather
         if (live_[f])
         {
             regather(f, E, sigmaU, cloud.name());
+        }
+        else if (wrap_ && image_[fibers_.segBegin(f)] >= 0)
+        {
+            moveChainToImage(f);
         }
     }
     fibers_.nextId = std::max(fibers_.nextId, long(nextFiberId));

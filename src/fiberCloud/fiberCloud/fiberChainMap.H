@@ -54,8 +54,13 @@ Description
     walk from its old cell (a findCell fallback, counted, when the walk
     does not end in maxWalk steps). A fiber none of whose segment centres
     leaves the mesh by the walk is not tracked: its particles are stale.
-    A fiber with a centre beyond a boundary face (a cyclic, wall, outlet),
-    or with a parked segment, takes the particle path above for that step
+    In serial the walk goes through translational cyclic faces (wrap_:
+    each segment keeps the transform of its centre's image, image_; when
+    segment 0 crossed, the next gather moves the chain to its image as a
+    gather from the particles would). A fiber with a centre beyond any
+    other boundary face (a wall, outlet, rotational cyclic; any cyclic in
+    parallel), or with a parked segment, takes the particle path above for
+    that step
     (its particles are tracked, relocated, parked or removed) and is
     re-gathered from its particles in the next gather, exactly as every
     fiber is on the particle path. syncParticles() moves every stale
@@ -172,13 +177,25 @@ class fiberChainMap
             //- Per segment: the cell of its centre
             labelList cell_;
 
+            //- Translational cyclics, serial: a fiber across a cyclic pair
+            //  stays on the persistent path (its walks go through the
+            //  cyclic faces); off with rotational cyclics and in parallel
+            bool wrap_;
+
+            //- Per segment (wrap_): the transform (index in shifts_, -1:
+            //  none) that maps its unwrapped centre to the image cell_
+            //  holds
+            std::vector<label> image_;
+
             //- The walk's face planes, contiguous per cell: cell c's are
             //  planes_[cellWalk_[c].begin .. cellWalk_[c].end-1]
             struct facePlane
             {
                 vector n;       //!< unit normal out of the cell
                 scalar d;       //!< n & face centre
-                label next;     //!< the cell beyond (-1: a boundary face)
+                label next;     //!< the cell beyond (-1: a boundary
+                                //!< face; -2 - c: a translational cyclic
+                                //!< face, c the cell across it, wrap_)
             };
             std::vector<facePlane> planes_;
 
@@ -220,6 +237,7 @@ class fiberChainMap
             std::vector<label> xform_;
             std::vector<double> lengths_;
             std::vector<label> newCells_;
+            std::vector<label> newImages_;
 
         //- Parallel run on the persistent path: fibers across processors
         //  (parallel hook, fiberStraddle.H); null otherwise
@@ -294,8 +312,42 @@ class fiberChainMap
         void makeInnerBox(const label celli);
 
         //- The cell holding point c, by a face-neighbour walk from cell
-        //  celli: -1 beyond a boundary face, -2 not found in maxWalk steps
-        label walk(label celli, const point& c) const;
+        //  celli: -1 beyond a boundary face (its plane's next into
+        //  exitNext, if given), -2 not found in maxWalk steps
+        label walk
+        (
+            label celli,
+            const point& c,
+            label* exitNext = nullptr
+        ) const;
+
+        //- Point c mapped by transform j of shifts_ (-1: c itself)
+        point image(const point& c, const label j) const
+        {
+            return j < 0 ? c : shifts_[j].map(c);
+        }
+
+        //- wrap_: the cell of the image of unwrapped centre c that a walk
+        //  found beyond a cyclic face, walked from the cell across it:
+        //  c itself first, then each transform in shifts_'s order (as
+        //  leaveThroughBoundary takes them); -1 if none; its transform
+        //  into img
+        label wrapThrough(const point& c, const label across, label& img)
+            const;
+
+        //- wrap_: image_ of fiber f's segments from their particles (at
+        //  their centres' images after a gather)
+        void findImages(const int f);
+
+        //- wrap_: the transform s_img - s_img0 into rel (-1: none);
+        //  false if shifts_ has no such transform
+        bool relativeImage(const label img, const label img0, label& rel)
+            const;
+
+        //- wrap_, gather: segment 0 of fiber f is beyond a cyclic
+        //  (image_ >= 0): the chain moved to its image as a gather from
+        //  the particles moves it, the others' image_ made relative
+        void moveChainToImage(const int f);
 
         //- The cell holding p (-1: outside the mesh): a walk from hint
         //  (persistent path, hint >= 0) when it ends in a cell, else the
