@@ -29,11 +29,13 @@ import relaxScene  # noqa: E402
 import gateScene  # noqa: E402
 import denseScene  # noqa: E402
 import snakeScene  # noqa: E402
+import bucklingScene  # noqa: E402
 
 SCENES = {s.name: s for s in (shearScenes.Jeffery(), shearScenes.Ensemble(),
                               poiseuilleScene.Poiseuille(), contactScene.Contact(),
                               subCycleScene.SubCycle(), relaxScene.Relax(), gateScene.Gate(),
-                              denseScene.Dense(), snakeScene.Snake())}
+                              denseScene.Dense(), snakeScene.Snake(),
+                              bucklingScene.Buckling())}
 
 FIELDS = ["scene", "knob", "value", "status", "error", "measure",
           "cpu_s_per_unit_strain", "segment_steps_per_cpu_s", "segments", "steps", "adaptive",
@@ -43,8 +45,13 @@ FIELDS = ["scene", "knob", "value", "status", "error", "measure",
 def convergenceKey(row):
     """(group, h) of a row on a convergence path, or None: deltaT rows
     ("AB2 0.01", or "0.01" for AB2 scenes), interpolation rows ("cellPoint
-    N 23": h = 2/N, the channel's half-width 1 m)"""
+    N 23": h = 2/N, the channel's half-width 1 m), bending rows of a scheme
+    ("AB2-explicit 0.01"), the buckling rate's segments (h = 1/N)"""
     v = row["value"].split()
+    if row["knob"] == "bending" and len(v) == 2 and "-" in v[0]:
+        return (v[0], float(v[1]))
+    if row["knob"] == "segments" and row["scene"] == "buckling":
+        return ("1/segments", 1.0/float(v[0]))
     if row["knob"] == "deltaT" and v[:2] == ["gdot", "dt"]:
         return ("AB2", float(v[2]))
     if row["knob"] == "deltaT":

@@ -10,19 +10,21 @@ summarised by the tutorial's plotGate.py:
   result and the cost): friction none, breakage none, and contact none
   (with wall none: walls act through the contact law), against the full
   model;
-- deltaT: 2.5e-7 s (the tutorial's, the reference: the finest step run
-  here, 1.25e-7 s would cost twice the tutorial's CPU; the flow is the
-  tutorial's mesh, cellPoint), 4e-7, 5e-7, 1e-6 s;
+- deltaT: 1.25e-7 s (the reference: half the tutorial's step, every other
+  knob at its finest; the flow is the tutorial's mesh, cellPoint), 2.5e-7
+  s (the tutorial's), 3e-7, 4e-7, 5e-7, 1e-6 s;
 - accuracy: the presets, with fiberFoam's adjustTimeStep (the preset's
   maxStrain, the contact limits, half the guard's explicit limits) from
   deltaT 2.5e-7 s; their saving against the fixed deltaT at equal error.
 
 No closed form: the "error" is the change of the cuts per fiber (the
 tutorial's summary.csv) against the full model (subModels) or against the
-2.5e-7 s reference (deltaT, accuracy: how converged it is, the change
-at 5e-7 s); the message gives the mean length
-past the gate. Cuts are counts (19 in 30 fibers): the error moves in steps
-of 1/30. CPU: fiberFoam's own (its log's ExecutionTime; the start-up is
+1.25e-7 s reference (deltaT, accuracy; how converged the tutorial's step
+is: its row); the message gives the mean length past the gate, the
+largest difference of the cumulative length distributions (by number)
+past the gate, and, where the cuts are as many, how far the cuts' times
+and places (in the order of time) are from the reference's. Cuts are
+counts (20 in 30 fibers): the error moves in steps of 1/30. CPU: fiberFoam's own (its log's ExecutionTime; the start-up is
 under 1 % of the 48,000 steps), per ms of flow time in the column "per unit
 strain"."""
 import csv
@@ -47,7 +49,7 @@ VARIANTS = {
                               "wall": "wall            { model none; }"},
 }
 DT = 2.5e-7             # the tutorial's deltaT for ramie [s]
-REF_DT = 2.5e-7         # the finest run: 1.25e-7 s would take twice the tutorial's CPU
+REF_DT = 1.25e-7        # the reference: half the tutorial's step (twice its CPU)
 PRESETS = ("fast", "balanced", "accurate")
 
 
@@ -66,7 +68,8 @@ def setModels(props, changes):
 
 def summary(case, log, dt=DT):
     """cuts per fiber, mean length past the gate [mm], fiberFoam CPU [s],
-    segments of the last log line, steps (adaptive: the deltaT lines)"""
+    segments of the last log line, steps (adaptive: the deltaT lines), the
+    case"""
     if subprocess.call(["/usr/bin/python3", os.path.join(TUTORIAL, "plotGate.py"), "."],
                        cwd=case, stdout=open(f"{case}/log.plotGate", "w"),
                        stderr=subprocess.STDOUT) != 0:
@@ -77,7 +80,33 @@ def summary(case, log, dt=DT):
     segs = re.findall(r"segments (\d+)", text)
     nAdapt = len(re.findall(r"^deltaT = ", text, re.M))
     return (float(row["cutsPerFiber"]), float(row["meanL_after_mm"]), cpu,
-            int(segs[-1]) if segs else "", nAdapt + 1 if nAdapt else round(END_MS/1000/dt))
+            int(segs[-1]) if segs else "", nAdapt + 1 if nAdapt else round(END_MS/1000/dt), case)
+
+
+def compare(case, ref):
+    """How far a run's fibers past the gate and its cuts are from the
+    reference's: (largest difference of the cumulative length
+    distributions by number past the gate, largest difference of the cut
+    times [s] and places [m] in the order of time, None where the counts
+    differ)"""
+    def lengths(c):
+        rows = csv.DictReader(open(f"{c}/lengthDistributions.csv"))
+        return sorted(float(r["L_m"]) for r in rows if r["where"] == "afterGate")
+
+    def cuts(c):
+        return sorted((float(r["time"]), float(r["x"]), float(r["y"]))
+                      for r in csv.DictReader(open(f"{c}/breakage.csv")))
+    a, b = lengths(case), lengths(ref)
+    ks = 0.0
+    for x in a + b:     # the empirical distributions are steps: their largest gap is at a sample
+        fa = sum(v <= x for v in a)/max(len(a), 1)
+        fb = sum(v <= x for v in b)/max(len(b), 1)
+        ks = max(ks, abs(fa - fb))
+    ca, cb = cuts(case), cuts(ref)
+    if len(ca) != len(cb) or not ca:
+        return ks, None, None
+    return (ks, max(abs(p[0] - q[0]) for p, q in zip(ca, cb)),
+            max(((p[1] - q[1])**2 + (p[2] - q[2])**2)**0.5 for p, q in zip(ca, cb)))
 
 
 def finished(log):
@@ -95,7 +124,7 @@ class Gate:
     def knobs(self, quick):
         out = [("subModels", v, dict(variant=v)) for v in VARIANTS]
         out += [("deltaT", f"{dt:g}", dict(dt=dt)) for dt in
-                ((5e-7,) if quick else (DT, 3e-7, 4e-7, 5e-7, 1e-6))]
+                ((5e-7,) if quick else (REF_DT, DT, 3e-7, 4e-7, 5e-7, 1e-6))]
         out += [("accuracy", p, dict(accuracy=p)) for p in PRESETS]
         return out
 
@@ -175,8 +204,12 @@ class Gate:
         if isinstance(res, str):
             r.update(ok=False, message=res)
             return r
-        cuts, meanL, cpu, segs, steps = res
+        cuts, meanL, cpu, segs, steps, case = res
+        ks, dtCut, dxCut = compare(case, ref[5])
+        near = "" if dtCut is None else \
+            f"; the cuts' times within {dtCut:.2g} s, places within {dxCut:.2g} m"
         r.update(ok=True, cpu=cpu, error=abs(cuts - ref[0]), segments=segs, steps=steps,
                  message=f"cuts per fiber {cuts:g} ({refName} {ref[0]:g}), mean length after "
-                         f"the gate {meanL:g} mm ({refName} {ref[1]:g})")
+                         f"the gate {meanL:g} mm ({refName} {ref[1]:g}); length distributions "
+                         f"past the gate differ by up to {ks:.2g}" + near)
         return r

@@ -15,8 +15,13 @@ gdot deltaT 3.125e-4 (how converged: the error of 1.25e-3, the finest
 value of the table). Error: the max over the records (every 0.5 strain) of
 |theta_max(t) - theta_max,ref(t)|/max theta_max,ref, the largest hinge
 angle (the snake's shape); the message gives the largest angle between
-the end-to-end directions too."""
+the end-to-end directions too.
+
+CPU: the median of REPEATS identical runs (the runs take 0.02 to 1 s of
+CPU, a single one is off by up to a third on this shared machine; the
+message gives the spread)."""
 import os
+import shutil
 import subprocess
 
 import numpy as np
@@ -33,6 +38,7 @@ SAMPLE = 0.5
 REF_GDOT_DT = 3.125e-4
 # the adaptive limits at factor 1 (fiberTimeStepControl's defaults)
 LIMITS = {"maxStrain": 0.01, "maxRotation": 0.005, "maxHingeAngleChange": 0.005}
+REPEATS = 5
 
 
 class Snake:
@@ -93,7 +99,15 @@ class Snake:
 
     def run(self, work, s):
         tRef, eRef, thRef = self.reference(work)
-        r = self._run(work, s["gdotDt"], s.get("limits"), s.get("bending", "linearHinge"))
+        args = (s["gdotDt"], s.get("limits"), s.get("bending", "linearHinge"))
+        r = self._run(work, *args)
+        cpus = [r["cpu"]]
+        for _ in range(REPEATS - 1 if r["ok"] else 0):
+            rk = self._run(f"{work}.repeat", *args)
+            shutil.rmtree(f"{work}.repeat", ignore_errors=True)
+            if rk["ok"] and rk.get("nSteps") == r.get("nSteps"):
+                cpus.append(rk["cpu"])
+        r["cpu"] = float(np.median(cpus))
         if r["ok"]:
             t, e, th = fc.readOrientations(work)[0]
             times = SAMPLE/GDOT*np.arange(1, round(STRAIN/SAMPLE) + 1)
@@ -105,7 +119,8 @@ class Snake:
                 cos = np.clip(np.sum(ea*eb, axis=1), -1, 1)
                 r["message"] = (f"end-to-end direction off by up to "
                                 f"{np.arccos(cos).max():.3g} rad; largest hinge angle "
-                                f"{thRef.max():.3g} rad (reference)")
+                                f"{thRef.max():.3g} rad (reference); CPU the median of "
+                                f"{len(cpus)} runs, {min(cpus):.3g} to {max(cpus):.3g} s")
             else:
                 r["ok"], r["message"] = False, "record times differ from the reference"
         r.update(measure="max |theta_max - ref|/max theta_max,ref", strain=STRAIN, segments=N,
