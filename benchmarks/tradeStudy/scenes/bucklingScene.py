@@ -29,9 +29,13 @@ measures ln(z)/dt):
   z = 1 + a + a^2/2 - a^3/4 + O(a^4) (a = h sigma), relative error
   -(5/12)(h sigma)^2 + O(h^3): second order;
 - implicit bending (Euler, and AB2 = IMEX): the bending part is backward
-  Euler: first order, relative error h c + O(h^2) with c from the
-  matrices (for one mode with flow rate f and bending rate b, sigma = f +
-  b: c = b - sigma/2; beadChain, 16 segments, 2 x onset: -1.02 edot).
+  Euler: first order. For one mode with flow rate f and bending rate b
+  (sigma = f + b, b < 0): Euler z = 1 + h sigma/(1 - h b), relative error
+  h (b - sigma/2) + O(h^2); IMEX, whose AB2 extrapolation puts the flow
+  rate at the step's middle, r_x = f theta_n (1 + h sigma/2 + O(h^2)),
+  z = 1 + h sigma + h^2 sigma (f/2 + b), relative error h b/2 + O(h^2).
+  (beadChain, 16 segments, 2 x onset: the IMEX rows' -1.02 h edot give
+  b = -2.04 edot, which predicts Euler's -3.05 h edot; measured -3.0.)
 Each row's message gives this predicted error (the analysis stepped with
 the run's scheme, dt, first Euler step, seed and fit window); the run
 must reproduce it: what is left, |sigma_run - sigma_scheme|/|sigma|, is the
