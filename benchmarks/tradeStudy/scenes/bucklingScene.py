@@ -233,8 +233,11 @@ class Buckling:
         steps = every*(steps//every)
         end = steps*dt
         nCopies = copies(N)
-        # largest hinge angle from 1e-7 to 1.1e-4 rad (growing), or back
-        theta0 = 1e-7*math.exp(max(-sigma*end, 0.0))
+        # largest hinge angle from 1e-7 to 1.1e-4 rad (growing), or back; a
+        # mode that grows by more than exp(7) in the shortest run (edot t =
+        # 3) starts smaller (at 5.6e-3 rad the O(theta^2) terms showed, 1.5e-5)
+        g = sigma*end
+        theta0 = 1e-7*math.exp(max(-g, 0.0) + min(GROWTH - g, 0.0))
 
         def write(case):
             fc.boxMesh(case, (-0.5, -0.5, -0.05), (0.5, 0.5, 0.05*nCopies), (1, 1, 1))
