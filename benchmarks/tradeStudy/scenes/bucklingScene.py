@@ -8,8 +8,9 @@ Set-up (tutorials/snakeOrbit's compression runs): one flexible fiber rp
 compression axis y of the analytic planar extension u = edot (x, -y, 0),
 centred on the stagnation point, bent into the analysis' own fastest
 bending mode (the eigenvector of G = G_flow + G_bend with the largest
-eigenvalue sigma: a C-shaped bow; its largest hinge angle between 1e-7
-and 1.1e-4 rad over the run, linear to 1e-8 of the rate). The
+eigenvalue sigma: a C-shaped bow; its largest hinge angle 1e-7 rad at
+one end of the run (less where the mode grows faster) and at most 1.1e-4
+rad: linear to 1e-8 of the rate). The
 mode keeps its shape: the largest hinge angle goes as exp(sigma t), and a
 run measures sigma as the least-squares slope of ln(theta_max) over
 edot t >= 1 (the other modes, 10 edot and more faster, have decayed) to
