@@ -12,8 +12,6 @@ import os
 import shutil
 import sys
 
-import numpy as np
-
 import foamCase as fc
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
