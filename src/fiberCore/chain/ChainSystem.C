@@ -22,6 +22,8 @@ const char* SolveStatus::message() const
         case SolveCode::nonFinite: return "non-finite input or solution";
         case SolveCode::singular: return "singular chain system";
         case SolveCode::residual: return "constraint residual above tolerance";
+        case SolveCode::notConverged:
+            return "iteration of the implicit (bdf2) step did not converge";
     }
     return "unknown";
 }

@@ -77,7 +77,8 @@ enum class SolveCode
     ok,
     nonFinite,      // input (or eta <= 0) or solution has inf/nan
     singular,       // a pivot/block was singular
-    residual        // constraint residual above tolerance
+    residual,       // constraint residual above tolerance
+    notConverged    // an iterated (bdf2) step missed its tolerance
 };
 
 //- Outcome and residuals of a solve (SI Uref)
@@ -96,6 +97,13 @@ struct SolveStatus
 
     //- Reference velocity used for the scaling [m/s]
     double Uref = 0;
+
+    //- Iterations of an iterated step (BDF2Integrator; 0: one-pass
+    //  schemes)
+    int iterations = 0;
+
+    //- Last change between two iterates of that step [rad]
+    double iterationChange = 0;
 
     bool ok() const
     {

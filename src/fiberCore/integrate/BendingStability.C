@@ -5,6 +5,7 @@
 
 #include "integrate/BendingStability.H"
 #include "flow/AnalyticFlows.H"
+#include "integrate/TimeIntegrator.H"
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
@@ -74,8 +75,9 @@ double bendingStableDt
 {
     const double r = bendingMaxRate(hydro, N, l, d, E, eta);
     // Amplification root of y' = -lambda y reaches z = -1 at x = lambda dt:
-    // Euler 1 - x = -1 (x = 2); AB2 z^2 - (1 - 3x/2) z - x/2 = 0 (x = 1)
-    return (scheme == TimeScheme::euler ? 2.0 : 1.0)/r;
+    // Euler 1 - x = -1 (x = 2); AB2 z^2 - (1 - 3x/2) z - x/2 = 0 (x = 1);
+    // bdf2 has none (A-stable: 1e30/lambda)
+    return TimeIntegrator::builtIn(scheme).stabilityRadius()/r;
 }
 
 } // End namespace fiberCore

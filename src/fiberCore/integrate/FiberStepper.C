@@ -46,6 +46,10 @@ void FiberStepper::reserve(int N)
         scratch_.wa.resize(N);
         scratch_.vb.resize(N);
         scratch_.wb.resize(N);
+        scratch_.vc.resize(N);
+        scratch_.wc.resize(N);
+        scratch_.p0.resize(N);
+        scratch_.x0.resize(N + 1);
         fF_.resize(N);
         fT_.resize(N);
         Rh_.resize(N);
@@ -272,11 +276,13 @@ SolveStatus FiberStepper::step
 {
     failedFiber_ = -1;
     double maxRes = 0;
+    int maxIter = 0;
     SolveStatus last;
     for (int f = 0; f < fibers.nFibers(); ++f)
     {
         last = stepFiber(fibers, f, flow, t, dt, loads);
         maxRes = std::max(maxRes, last.constraintResidual);
+        maxIter = std::max(maxIter, last.iterations);
         if (!last.ok())
         {
             failedFiber_ = f;
@@ -285,6 +291,7 @@ SolveStatus FiberStepper::step
     }
     maxResidual_ = maxRes;
     last.constraintResidual = maxRes;
+    last.iterations = maxIter;
     return last;
 }
 

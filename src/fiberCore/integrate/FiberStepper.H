@@ -16,6 +16,8 @@ Description
     step or after a split, AB2 takes an Euler step):
       - euler:            r_eff = r^n
       - adamsBashforth2:  r_eff = 3/2 r^n - 1/2 r^{n-1}
+      - bdf2:             r_eff = a r_eff^{n-1} + b r(y^{n+1}, t + dt),
+                          iterated (integrate/TimeIntegrator.H)
     Implicit bending (HingeBending::implicit): the hinge moments are taken
     at t + dt, linearised in w (chain/ChainSystem.H).
       - euler: one solve of (A - dt J) r = b_flow + b_bend.
@@ -44,7 +46,7 @@ Usage
 
     \table
         Property        | Description                     | Default
-        scheme          | euler or adamsBashforth2        | adamsBashforth2
+        scheme          | euler, adamsBashforth2 or bdf2  | adamsBashforth2
         bending.active  | hinge springs on                | true
         bending.implicit| linearised into the solve       | true
         solver          | block or banded                 | block
@@ -76,7 +78,8 @@ namespace fiberCore
 enum class TimeScheme
 {
     euler,
-    adamsBashforth2
+    adamsBashforth2,
+    bdf2
 };
 
 class TimeIntegrator;
@@ -204,6 +207,10 @@ public:
     struct Scratch
     {
         std::vector<Vector3> va, wa, vb, wb;
+
+        //- BDF2Integrator: the iterate's rates, and the fiber's
+        //  directions and hinges at the start of the step
+        std::vector<Vector3> vc, wc, p0, x0;
     };
 
     Scratch& scratch()

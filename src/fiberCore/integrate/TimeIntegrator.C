@@ -5,6 +5,8 @@
 
 #include "integrate/TimeIntegrator.H"
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 namespace fiberCore
 {
@@ -13,9 +15,14 @@ const TimeIntegrator& TimeIntegrator::builtIn(const TimeScheme scheme)
 {
     static const EulerIntegrator euler;
     static const AdamsBashforth2Integrator ab2;
+    static const BDF2Integrator bdf2;
     if (scheme == TimeScheme::euler)
     {
         return euler;
+    }
+    if (scheme == TimeScheme::bdf2)
+    {
+        return bdf2;
     }
     return ab2;
 }
@@ -185,6 +192,163 @@ SolveStatus AdamsBashforth2Integrator::advance
     fibers.hasHistory[f] = 1;
     fibers.dtHist[f] = dt;
 
+    FiberStepper::move(fibers, f, dt);
+    return st;
+}
+
+
+BDF2Integrator::BDF2Integrator(const double tolerance, const int maxIterations)
+:
+    tolerance_(tolerance),
+    maxIterations_(maxIterations)
+{
+    if (!(tolerance > 0) || maxIterations < 1)
+    {
+        throw std::invalid_argument("BDF2Integrator: tolerance must be > 0 "
+            "and maxIterations >= 1");
+    }
+}
+
+
+void BDF2Integrator::coefficients
+(
+    const bool history,
+    const double dt,
+    const double dtHist,
+    double& a,
+    double& b
+)
+{
+    if (!history)
+    {
+        a = 0;
+        b = 1;
+        return;
+    }
+    // omega = dt/dtHist (1 when dtHist is unknown, 0)
+    const double om = dtHist > 0 ? dt/dtHist : 1.0;
+    a = om/(1 + 2*om);
+    b = (1 + om)/(1 + 2*om);
+}
+
+
+SolveStatus BDF2Integrator::advance
+(
+    FiberStepper& stepper,
+    FiberSet& fibers,
+    int f,
+    const FlowField& flow,
+    double t,
+    double dt,
+    const SegmentLoads* loads
+) const
+{
+    FiberStepper::Scratch& sc = stepper.scratch();
+    const int N = fibers.nSegments(f);
+    const int k0 = fibers.segBegin(f);
+    const int h0 = fibers.hingeBegin(f);
+    const bool hist = fibers.hasHistory[f];
+    double a, b;
+    coefficients(hist, dt, fibers.dtHist[f], a, b);
+
+    // y^n, restored after every trial move
+    std::copy(&fibers.p[k0], &fibers.p[k0] + N, sc.p0.begin());
+    std::copy(&fibers.x[h0], &fibers.x[h0] + N + 1, sc.x0.begin());
+    const auto restore = [&]()
+    {
+        std::copy(sc.p0.begin(), sc.p0.begin() + N, &fibers.p[k0]);
+        std::copy(sc.x0.begin(), sc.x0.begin() + N + 1, &fibers.x[h0]);
+    };
+    // r_eff^{n-1} (the history), zero without one
+    const auto vPrev = [&](int i) -> Vector3
+    {
+        return hist ? Vector3(fibers.vHist[k0 + i]) : Vector3::Zero();
+    };
+    const auto wPrev = [&](int i) -> Vector3
+    {
+        return hist ? Vector3(fibers.wHist[k0 + i]) : Vector3::Zero();
+    };
+
+    // First iterate: the last step's rates. The moments at the new state
+    // are linearised about the iterate (whatever bending.implicit says:
+    // without J the iteration of a stiff fiber would not contract)
+    for (int i = 0; i < N; ++i)
+    {
+        sc.vc[i] = vPrev(i);
+        sc.wc[i] = wPrev(i);
+    }
+    FiberStepper::Parts parts;
+    const bool bend = stepper.settings().bending.active;
+    parts.dtImplicit = bend ? b*dt : 0;
+    parts.wExtrapolated = bend ? sc.wb.data() : nullptr;
+    parts.response = loads && loads->hasResponse();
+
+    SolveStatus st;
+    double maxRes = 0;
+    double change = 0;
+    int k = 0;
+    bool converged = false;
+    while (!converged && k < maxIterations_)
+    {
+        ++k;
+        for (int i = 0; i < N; ++i)
+        {
+            fibers.v[k0 + i] = sc.vc[i];
+            fibers.w[k0 + i] = sc.wc[i];
+            // Moments M(y^(k)) + b dt J (r - r_x), exact at the fixed
+            // point r = r_x = (r_eff^(k) - a r_eff^{n-1})/b; Parts adds
+            // dt J wExtrapolated, so wExtrapolated = -r_x
+            sc.wb[i] = (a*wPrev(i) - sc.wc[i])/b;
+        }
+        FiberStepper::move(fibers, f, dt);
+        st = stepper.solveRates(fibers, f, flow, t + dt, loads, parts,
+            sc.va.data(), sc.wa.data());
+        restore();
+        maxRes = std::max(maxRes, st.constraintResidual);
+        if (!st.ok())
+        {
+            st.iterations = k;
+            return st;
+        }
+        change = 0;
+        for (int i = 0; i < N; ++i)
+        {
+            const Vector3 vn = a*vPrev(i) + b*sc.va[i];
+            const Vector3 wn = a*wPrev(i) + b*sc.wa[i];
+            change = std::max(change, dt*(wn - sc.wc[i]).norm());
+            change = std::max(change,
+                dt*(vn - sc.vc[i]).norm()/fibers.l[k0 + i]);
+            sc.vc[i] = vn;
+            sc.wc[i] = wn;
+        }
+        if (!std::isfinite(change))
+        {
+            st.code = SolveCode::nonFinite;
+            break;
+        }
+        converged = change <= tolerance_;
+    }
+    st.constraintResidual = maxRes;
+    st.iterations = k;
+    st.iterationChange = change;
+    if (!converged)
+    {
+        if (st.ok())
+        {
+            st.code = SolveCode::notConverged;
+        }
+        return st;
+    }
+
+    for (int i = 0; i < N; ++i)
+    {
+        fibers.v[k0 + i] = sc.vc[i];
+        fibers.w[k0 + i] = sc.wc[i];
+    }
+    std::copy(sc.vc.begin(), sc.vc.begin() + N, &fibers.vHist[k0]);
+    std::copy(sc.wc.begin(), sc.wc.begin() + N, &fibers.wHist[k0]);
+    fibers.hasHistory[f] = 1;
+    fibers.dtHist[f] = dt;
     FiberStepper::move(fibers, f, dt);
     return st;
 }

@@ -22,6 +22,29 @@ Description
     IMEX: AB2 on flow and loads, backward Euler on bending, in a second
     solve with the same resistance matrix.
 
+    BDF2Integrator: second-order backward differentiation on every rate,
+    flow and bending alike, the rates taken at the new state (docs/
+    core-chain.md "Time integration"). In the rate form of the moving
+    chain (y^{n+1} = move(y^n, dt r_eff)), with omega = dt/dtHist,
+        r_eff = a r_eff^{n-1} + b r(y^{n+1}, t + dt),
+        a = omega/(1 + 2 omega),  b = (1 + omega)/(1 + 2 omega),
+    which is the variable-step BDF2 (for y' = f: y^{n+1} - y^n -
+    omega^2/(1 + 2 omega) (y^n - y^{n-1}) = b dt f^{n+1}; a = 1/3,
+    b = 2/3 at a constant step); the first step of a fiber (no history, or
+    after a split) is backward Euler (a = 0, b = 1). r(y^{n+1}) is the
+    chain solve (flow sampled at the moved points at t + dt, the exact
+    hinge moments there), so the step is an implicit equation in r_eff;
+    it is iterated from r_eff^{n-1} with the linearised bending J of the
+    iterate as the iteration matrix (each iteration: move, sample,
+    assemble, one solve of (A - b dt J) r = b_flow + M + b dt J r_x,
+    r_x = (r_eff^(k) - a r_eff^{n-1})/b) until the change of the step's
+    rotations and hinge displacements, dt |dw_i| and dt |dv_i|/l_i, is at
+    most tolerance [rad]; no convergence in maxIterations:
+    SolveCode::notConverged. A-stable and L-stable (a stiff mode's
+    amplification goes to 0 as dt lambda grows), second order in the bending dynamics and in
+    the flow-driven motion. The history is r_eff itself. SegmentLoads
+    enter as given at t (first order in them, as in Euler).
+
 Usage
     StepperSettings s;
     s.integrator = &myScheme;   // null: the built-in one of s.scheme
@@ -130,6 +153,55 @@ public:
     {
         return 1;
     }
+
+    SolveStatus advance
+    (
+        FiberStepper& stepper,
+        FiberSet& fibers,
+        int f,
+        const FlowField& flow,
+        double t,
+        double dt,
+        const SegmentLoads* loads
+    ) const override;
+};
+
+
+class BDF2Integrator
+:
+    public TimeIntegrator
+{
+    //- Largest accepted change between two iterates [rad]
+    double tolerance_;
+
+    //- Iterations (solves) allowed per step
+    int maxIterations_;
+
+public:
+
+    explicit BDF2Integrator(double tolerance = 1e-10, int maxIterations = 50);
+
+    double tolerance() const
+    {
+        return tolerance_;
+    }
+
+    int maxIterations() const
+    {
+        return maxIterations_;
+    }
+
+    //- A-stable: no explicit limit (a large number, not inf, for callers
+    //  that divide by lambda)
+    double stabilityRadius() const override
+    {
+        return 1e30;
+    }
+
+    //- Variable-step coefficients of r_eff = a r_eff^{n-1} + b r^{n+1}
+    //  (no history: backward Euler, a = 0, b = 1)
+    static void coefficients(bool history, double dt, double dtHist,
+        double& a, double& b);
 
     SolveStatus advance
     (

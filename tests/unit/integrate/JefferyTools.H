@@ -63,12 +63,13 @@ inline PeriodRun measurePeriod
     int nSeg,
     double dt,
     double E,
-    double tMax
+    double tMax,
+    TimeScheme scheme = TimeScheme::adamsBashforth2
 )
 {
     SimpleShearFlow shear(1.0, 1.0);
     StepperSettings set;
-    set.scheme = TimeScheme::adamsBashforth2;
+    set.scheme = scheme;
     set.bending.active = nSeg > 1;
     set.bending.implicit = true;
     FiberSet fs;

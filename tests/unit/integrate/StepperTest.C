@@ -251,7 +251,8 @@ TEST(Stepper, SelfConvergenceOrders)
         {TimeScheme::euler, false, 1.8, 2.3, "Euler explicit"},
         {TimeScheme::adamsBashforth2, false, 3.5, 4.5, "AB2 explicit"},
         {TimeScheme::euler, true, 1.8, 2.3, "Euler implicit"},
-        {TimeScheme::adamsBashforth2, true, 1.8, 2.3, "AB2 implicit"}
+        {TimeScheme::adamsBashforth2, true, 1.8, 2.3, "AB2 implicit"},
+        {TimeScheme::bdf2, true, 3.5, 4.5, "BDF2 (iterated)"}
     };
     for (const Case& c : cases)
     {
