@@ -10,7 +10,8 @@ rad: linear to 1e-6), in the analytic uniform flow U = 0, to t = 3
 |lambda1|^-1. The mode keeps its shape, so the largest hinge angle decays
 as theta0 exp(lambda1 t). Error: max over the records of |theta_max(t) -
 theta0 exp(lambda1 t)|/theta0. Knob: the time step in units of 1/|lambda1|,
-for AB2 with implicit bending (IMEX), Euler with implicit bending, and (4
+for AB2 with implicit bending (IMEX), Euler with implicit bending, the
+iterated BDF2 (integrator bdf2), and (4
 segments, where the explicit limit allows it) AB2 and Euler with explicit
 bending. CPU per unit "strain" here: per 1/|lambda1|."""
 import math
@@ -61,6 +62,11 @@ class Relax:
             for f in fs:
                 out.append(("deltaT", f"{tag}-implicit {f:g}",
                             dict(N=16, f=f, integrator=integ, implicit=True)))
+        # iterated BDF2 (moments at the new state; the implicit switch is
+        # not used by it)
+        for f in fs:
+            out.append(("deltaT", f"BDF2 {f:g}",
+                        dict(N=16, f=f, integrator="bdf2", implicit=True)))
         # explicit (4 segments): the guard's limit is dt |lambda1| = 0.054
         # (AB2; 0.108 for Euler)
         for integ, tag in (("adamsBashforth2", "AB2"), ("euler", "Euler")):

@@ -686,6 +686,13 @@ void Foam::fiberCloud::stopOnFailure
             << "the viscosity eta = rho nu (material rho " << rho_
             << ", the flow's nu) or the diameter d";
     }
+    else if (st.code == fiberCore::SolveCode::notConverged)
+    {
+        FatalError
+            << "integrator bdf2Coeffs tolerance or maxIterations (after "
+            << st.iterations << " iterations the change was "
+            << st.iterationChange << " rad), or deltaT " << dt;
+    }
     else if (st.code == fiberCore::SolveCode::residual)
     {
         FatalError

@@ -93,7 +93,7 @@ Usage
         hydrodynamics | hydrodynamicsModel (beadChain slenderBody) | yes |
         flowProvider  | flowProviderModel (analytic frozen timeSeries live) | yes |
         flowProvider/\<model\>Coeffs/interpolation | interpolationModel (cellPoint cellCentreGradient) | no | cellPoint
-        integrator    | integratorModel (euler adamsBashforth2) | yes   |
+        integrator    | integratorModel (euler adamsBashforth2 bdf2) | yes   |
         bending       | bendingModel (none linearHinge)      | yes      |
         contact       | contactModel (none excludedVolume)   | no       | none
         friction      | frictionModel (none coulomb)         | no       | none

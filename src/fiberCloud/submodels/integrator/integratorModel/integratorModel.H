@@ -18,7 +18,7 @@ Usage
     \verbatim
     integrator
     {
-        model       adamsBashforth2;    // euler | adamsBashforth2
+        model       adamsBashforth2;    // euler | adamsBashforth2 | bdf2
         adamsBashforth2Coeffs           // optional
         {
             solver      block;          // block | banded
@@ -29,7 +29,7 @@ Usage
 
     \table
         Property    | Description                        | Required | Default
-        model       | euler or adamsBashforth2           | yes      |
+        model       | euler, adamsBashforth2 or bdf2     | yes      |
         solver      | chain solver: block or banded      | no       | block
         residualTol | max non-dimensional constraint residual | no  | 1e-10
     \endtable
