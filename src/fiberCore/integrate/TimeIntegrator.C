@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace fiberCore
 {
@@ -232,7 +233,7 @@ void BDF2Integrator::coefficients
 }
 
 
-SolveStatus BDF2Integrator::advance
+SolveStatus BDF2Integrator::iterate
 (
     FiberStepper& stepper,
     FiberSet& fibers,
@@ -240,14 +241,14 @@ SolveStatus BDF2Integrator::advance
     const FlowField& flow,
     double t,
     double dt,
-    const SegmentLoads* loads
+    const SegmentLoads* loads,
+    bool hist
 ) const
 {
     FiberStepper::Scratch& sc = stepper.scratch();
     const int N = fibers.nSegments(f);
     const int k0 = fibers.segBegin(f);
     const int h0 = fibers.hingeBegin(f);
-    const bool hist = fibers.hasHistory[f];
     double a, b;
     coefficients(hist, dt, fibers.dtHist[f], a, b);
 
@@ -331,25 +332,80 @@ SolveStatus BDF2Integrator::advance
     st.constraintResidual = maxRes;
     st.iterations = k;
     st.iterationChange = change;
-    if (!converged)
+    if (!converged && st.ok())
     {
-        if (st.ok())
-        {
-            st.code = SolveCode::notConverged;
-        }
-        return st;
+        st.code = SolveCode::notConverged;
     }
+    return st;
+}
 
-    for (int i = 0; i < N; ++i)
+
+SolveStatus BDF2Integrator::advance
+(
+    FiberStepper& stepper,
+    FiberSet& fibers,
+    int f,
+    const FlowField& flow,
+    double t,
+    double dt,
+    const SegmentLoads* loads
+) const
+{
+    FiberStepper::Scratch& sc = stepper.scratch();
+    const int N = fibers.nSegments(f);
+    const int k0 = fibers.segBegin(f);
+    const int h0 = fibers.hingeBegin(f);
+    const auto useRates = [&](double h)
     {
-        fibers.v[k0 + i] = sc.vc[i];
-        fibers.w[k0 + i] = sc.wc[i];
+        std::copy(sc.vc.begin(), sc.vc.begin() + N, &fibers.v[k0]);
+        std::copy(sc.wc.begin(), sc.wc.begin() + N, &fibers.w[k0]);
+        FiberStepper::move(fibers, f, h);
+    };
+    SolveStatus st;
+    if (fibers.hasHistory[f])
+    {
+        st = iterate(stepper, fibers, f, flow, t, dt, loads, true);
+        if (!st.ok())
+        {
+            return st;
+        }
+        useRates(dt);
+    }
+    else
+    {
+        // Start-up (first step, after a split): two backward-Euler half
+        // steps. The first absorbs an unresolved stiff transient of the
+        // start shape; the history is the rate of the second, free of that
+        // jump (with a one-step start the a = 1/3 memory repeats the rigid
+        // motion the jump carried: 1.45 times IMEX's error on the bent 3-D
+        // chain at dt Lambda_max 1800, measured). Its O(dt) offset from
+        // the rate at mid-step decays by 1/3 per step: second order
+        const std::vector<Vector3> p0(&fibers.p[k0], &fibers.p[k0] + N);
+        const std::vector<Vector3> x0(&fibers.x[h0], &fibers.x[h0] + N + 1);
+        st = iterate(stepper, fibers, f, flow, t, 0.5*dt, loads, false);
+        if (!st.ok())
+        {
+            return st;
+        }
+        useRates(0.5*dt);
+        SolveStatus st2 =
+            iterate(stepper, fibers, f, flow, t + 0.5*dt, 0.5*dt, loads, false);
+        st2.iterations += st.iterations;
+        st2.constraintResidual =
+            std::max(st.constraintResidual, st2.constraintResidual);
+        st = st2;
+        if (!st.ok())
+        {
+            std::copy(p0.begin(), p0.end(), &fibers.p[k0]);
+            std::copy(x0.begin(), x0.end(), &fibers.x[h0]);
+            return st;
+        }
+        useRates(0.5*dt);
     }
     std::copy(sc.vc.begin(), sc.vc.begin() + N, &fibers.vHist[k0]);
     std::copy(sc.wc.begin(), sc.wc.begin() + N, &fibers.wHist[k0]);
     fibers.hasHistory[f] = 1;
     fibers.dtHist[f] = dt;
-    FiberStepper::move(fibers, f, dt);
     return st;
 }
 

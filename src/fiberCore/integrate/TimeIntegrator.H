@@ -31,7 +31,8 @@ Description
     which is the variable-step BDF2 (for y' = f: y^{n+1} - y^n -
     omega^2/(1 + 2 omega) (y^n - y^{n-1}) = b dt f^{n+1}; a = 1/3,
     b = 2/3 at a constant step); the first step of a fiber (no history, or
-    after a split) is backward Euler (a = 0, b = 1). r(y^{n+1}) is the
+    after a split) is two backward-Euler half steps (a = 0, b = 1), whose
+    second rate is the history. r(y^{n+1}) is the
     chain solve (flow sampled at the moved points at t + dt, the exact
     hinge moments there), so the step is an implicit equation in r_eff;
     it is iterated from r_eff^{n-1} with the linearised bending J of the
@@ -176,6 +177,21 @@ class BDF2Integrator
 
     //- Iterations (solves) allowed per step
     int maxIterations_;
+
+    //- The converged rates r_eff of one step from t by dt (history: the
+    //  BDF2 step; none: backward Euler) into the stepper's scratch vc, wc;
+    //  the fiber is left as it was
+    SolveStatus iterate
+    (
+        FiberStepper& stepper,
+        FiberSet& fibers,
+        int f,
+        const FlowField& flow,
+        double t,
+        double dt,
+        const SegmentLoads* loads,
+        bool history
+    ) const;
 
 public:
 

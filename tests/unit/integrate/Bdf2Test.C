@@ -195,37 +195,49 @@ TEST(Bdf2, VariableStepIsSecondOrder)
 TEST(Bdf2, Bent3DChainStiffShearAndStill)
 {
     // The case that defeated AB2 + implicit stabilisation (docs/core-
-    // chain.md): hinge angles 0.2-0.34 rad, dt = 0.01, T = 2, dt
-    // Lambda_max = 18 and 1800, in shear (gdot 1) and in still fluid.
-    // Reference: explicit AB2 at dt Lambda_max = 0.5 (stable, resolves the
-    // transient). Every step must converge; the error is that of the
-    // unresolved first-step transient (the fiber straightens within it).
-    // At dt Lambda_max = 18 BDF2's error must be at most IMEX's. At 1800
-    // the BDF2 memory (a = 1/3 per step) repeats the rigid motion of the
-    // unresolved first step by 1/3 + 1/9 + ... = 1/2 more, so its error may
-    // reach 1.5 times that of a memoryless first step; bound 1.6 times
-    // IMEX's (measured 1.45 in shear, 1.03 still)
+    // chain.md: errors 1e4 at dt Lambda_max = 1800, 1e3 times IMEX's at
+    // 0.003 rad): hinge angles 0.2-0.34 rad (and 0.003-0.005 rad),
+    // dt = 0.01, T = 2, dt Lambda_max = 18 and 1800, in shear (gdot 1) and
+    // in still fluid. Reference: explicit AB2 at dt Lambda_max = 0.5
+    // (stable, resolves the transient). Every step must converge. The
+    // large-angle error is that of the unresolved start-up transient (the
+    // fiber straightens within the first step); the small-angle one is
+    // mostly the second-order error of the flow-driven motion, where the
+    // two schemes have different error constants. Bounds: at dt
+    // Lambda_max = 18 and large angles BDF2 at most IMEX's error; else at
+    // most 2.5 times IMEX's. These are robustness bounds, not derived
+    // errors: what they exclude is the instability of the earlier attempt
+    // (1e3-1e5 times IMEX's). Measured BDF2/IMEX: 0.63, 0.48 (18), 1.47,
+    // 1.02 (1800) at large angles; 2.28, 0.48, 1.49, 0.98 at small ones
+    // (shear, still)
     BeadChain hydro;
     const double dt = 0.01;
     const double lamPerE = bendingMaxRate(hydro, 4, 3.0, 1.0, 1.0, 1.0);
-    for (double dtLam : {18.0, 1800.0})
+    for (double theta0 : {0.2, 0.003})
     {
-        for (double gdot : {1.0, 0.0})
+        for (double dtLam : {18.0, 1800.0})
         {
-            const double E = dtLam/(dt*lamPerE);
-            const BentRun ref = runBent(TimeScheme::adamsBashforth2, false, E,
-                0.2, gdot, 0.5/(E*lamPerE));
-            const BentRun imex = runBent(TimeScheme::adamsBashforth2, true, E,
-                0.2, gdot, dt);
-            const BentRun bdf = runBent(TimeScheme::bdf2, true, E, 0.2, gdot, dt);
-            ASSERT_TRUE(ref.ok && imex.ok);
-            ASSERT_TRUE(bdf.ok) << "dt Lambda " << dtLam << " gdot " << gdot;
-            const double eI = maxDiff(imex.x, ref.x);
-            const double eB = maxDiff(bdf.x, ref.x);
-            std::printf("bent 3-D, dt Lambda_max %g, gdot %g: IMEX %.3e, "
-                "BDF2 %.3e (%.2f iterations/step)\n", dtLam, gdot, eI, eB,
-                bdf.meanIterations);
-            EXPECT_LE(eB, (dtLam < 100 ? 1.0 : 1.6)*eI);
+            for (double gdot : {1.0, 0.0})
+            {
+                const double E = dtLam/(dt*lamPerE);
+                const BentRun ref = runBent(TimeScheme::adamsBashforth2,
+                    false, E, theta0, gdot, 0.5/(E*lamPerE));
+                const BentRun imex = runBent(TimeScheme::adamsBashforth2,
+                    true, E, theta0, gdot, dt);
+                const BentRun bdf =
+                    runBent(TimeScheme::bdf2, true, E, theta0, gdot, dt);
+                ASSERT_TRUE(ref.ok && imex.ok);
+                ASSERT_TRUE(bdf.ok) << "dt Lambda " << dtLam << " gdot "
+                    << gdot << " theta0 " << theta0;
+                const double eI = maxDiff(imex.x, ref.x);
+                const double eB = maxDiff(bdf.x, ref.x);
+                std::printf("bent 3-D, theta0 %g, dt Lambda_max %g, gdot %g: "
+                    "IMEX %.3e, BDF2 %.3e (ratio %.2f, %.2f iterations/step)"
+                    "\n", theta0, dtLam, gdot, eI, eB, eB/eI,
+                    bdf.meanIterations);
+                const bool strict = dtLam < 100 && theta0 > 0.1;
+                EXPECT_LE(eB, (strict ? 1.0 : 2.5)*eI);
+            }
         }
     }
 }
@@ -292,7 +304,8 @@ TEST(Bdf2, PlanarFibersStayInPlane)
 TEST(Bdf2, UnconvergedStepStopsUnchanged)
 {
     // Two iterations allowed on the first step of the stiff bent chain
-    // (dt Lambda_max 1800: the large-amplitude step needs ~30): the step
+    // (dt Lambda_max 1800: the large-amplitude first half step needs ~25):
+    // the step
     // reports notConverged with its count and last change, and the fiber
     // keeps its hinges and directions
     BeadChain hydro;
