@@ -165,7 +165,8 @@ public:
     );
 
     //- Advance every fiber by dt; flow sampled at t. Stops at the first
-    //  failed solve (failedFiber() says which)
+    //  failed solve (failedFiber() says which); the status's iterations
+    //  is the largest of the fibers' (iterated schemes: bdf2)
     SolveStatus step
     (
         FiberSet& fibers,

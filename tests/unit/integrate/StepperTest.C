@@ -243,8 +243,10 @@ TEST(Stepper, SelfConvergenceOrders)
     // 3e-3: not stiff), error at T = 2 against dt/64. Expected orders:
     // explicit Euler 1, explicit AB2 2, implicit bending 1 for both
     // schemes (backward Euler on the bending part, symmetrised Jacobian;
-    // see docs/core-chain.md). Ratio on halving: order 1 -> 2 (accepted
-    // 1.8..2.3), order 2 -> 4 (3.5..4.5).
+    // see docs/core-chain.md); the iterated BDF2 2 (moments at the new
+    // state, solved to 1e-10 rad per step). Ratio on halving: order 1 -> 2
+    // (accepted 1.8..2.3), order 2 -> 4 (3.5..4.5: the O(dt^3) rest at
+    // these dt, lambda dt ~ 3e-3 and gdot dt 0.01, is a few %).
     struct Case { TimeScheme sc; bool imp; double lo, hi; const char* name; };
     const Case cases[] =
     {
