@@ -211,6 +211,18 @@ int fiberCore::addContactLoads
         const Segment& A = segments[pr.i];
         Segment B = segments[pr.j];
         B.x0 += pr.shift;
+        // Bounding spheres first: the axes are at least |centre distance|
+        // - (lA + lB)/2 apart, so beyond the cut-off distance plus that
+        // (and 1e-9 of it for the rounding of closestPoints) the pair is
+        // inactive in pairContact too. The list holds the pairs within
+        // cut-off + skin: most of those are rejected here, at a tenth of
+        // the closest-point computation's cost
+        const double reach = (0.5*(A.l + B.l) + A.a + B.a
+          + par.ev.hCut*std::max(A.a, B.a))*(1.0 + 1e-9);
+        if ((B.centre() - A.centre()).squaredNorm() > reach*reach)
+        {
+            continue;
+        }
         const PairContact pc = pairContact
         (
             A, B,

@@ -48,6 +48,7 @@ void fiberCore::CellList::findPairs
 {
     out.clear();
     found_.clear();
+    found_.reserve(8*segments.size());
     nNarrow_ = 0;
     const int N = static_cast<int>(segments.size());
     if (N < 2)
@@ -211,11 +212,110 @@ void fiberCore::CellList::findPairs
 
     const double range2 = range_*range_;
     const double reach2 = (lMax + range_)*(lMax + range_);
-    for (int qi = 0; qi < N; ++qi)
+
+    // The centres in cell order, and the minimum image per axis as plain
+    // numbers (zero on open axes), for the candidates' first test. That
+    // test is symmetric to the bit (rounding a separation and its negative
+    // to the nearest box length is symmetric, and so is the sum of
+    // squares), so it does not matter which way round a pair meets it
+    cc_.resize(N);
+    for (int q = 0; q < N; ++q)
     {
-        const CellItem& I = items_[qi];
-        const int i = I.index;
-        const int cell = cellOf_[i];
+        cc_[q] = items_[q].centre;
+    }
+    double Lp[3], iLp[3];
+    for (int d = 0; d < 3; ++d)
+    {
+        Lp[d] = box_.periodic[d] ? box_.length[d] : 0.0;
+        iLp[d] = invL[d];
+    }
+    auto wrapped = [](double x, double L, double iL)
+    {
+        const double t = x*iL;
+        return x - L*static_cast<double>
+        (
+            static_cast<long>(t + ((t >= 0.0) ? 0.5 : -0.5))
+        );
+    };
+
+    // A candidate that passed the centre test, oriented from the lower
+    // index i to j, as the full-stencil search with its j > i test did:
+    // the image shift, the broad and the narrow phase are the same
+    // computation to the bit
+    auto test = [&](const CellItem& P, const CellItem& Q)
+    {
+        const bool pFirst = P.index < Q.index;
+        const CellItem& I = pFirst ? P : Q;
+        const CellItem& J = pFirst ? Q : P;
+        if (excludedPair(I.id, J.id, nExcluded_))
+        {
+            return;
+        }
+        const Vector3 dc = J.centre - I.centre;
+        const Vector3 shift = imageShift(dc);
+
+        // Broad phase: axis boxes grown by range
+        const Vector3 iLo = I.lo.array() - range_;
+        const Vector3 iHi = I.hi.array() + range_;
+        if
+        (
+            ((J.lo + shift).array() > iHi.array()).any()
+         || ((J.hi + shift).array() < iLo.array()).any()
+        )
+        {
+            return;
+        }
+
+        // Narrow phase
+        ++nNarrow_;
+        Segment B = segments[J.index];
+        B.x0 += shift;
+        const ClosestPoints cp = closestPoints(segments[I.index], B);
+        if (cp.G.squaredNorm() < range2)
+        {
+            found_.push_back(NeighbourPair{I.index, J.index, shift});
+        }
+    };
+
+    // The candidates q0 <= q < q1 of item qi: centres farther than
+    // lMax + range (minimum image) cannot be in range
+    const bool px = box_.periodic[0];
+    const bool py = box_.periodic[1];
+    const bool pz = box_.periodic[2];
+    auto scan = [&](const int qi, const int q0, const int q1)
+    {
+        const Vector3 ci = cc_[qi];
+        for (int q = q0; q < q1; ++q)
+        {
+            const Vector3& cq = cc_[q];
+            double dx = cq[0] - ci[0];
+            double dy = cq[1] - ci[1];
+            double dz = cq[2] - ci[2];
+            // (loop-invariant: the compiler takes the tests out of the loop)
+            if (px) dx = wrapped(dx, Lp[0], iLp[0]);
+            if (py) dy = wrapped(dy, Lp[1], iLp[1]);
+            if (pz) dz = wrapped(dz, Lp[2], iLp[2]);
+            if (dx*dx + dy*dy + dz*dz <= reach2)
+            {
+                test(items_[qi], items_[q]);
+            }
+        }
+    };
+
+    // Half stencil: each unordered pair of neighbouring cells once (the
+    // wrapped, de-duplicated stencil is symmetric: visit c' > c only), and
+    // each pair of items within a cell once. Every unordered segment pair
+    // of neighbouring cells is tested exactly once, without the full
+    // stencil's second visit and its unpredictable j > i branch
+    std::array<int, 27> later;
+    for (int cell = 0; cell < nTotal; ++cell)
+    {
+        const int begin = cellStart_[cell];
+        const int end = cellStart_[cell + 1];
+        if (begin == end)
+        {
+            continue;
+        }
         const int kx = cell % n_[0];
         const int ky = (cell/n_[0]) % n_[1];
         const int kz = cell/(n_[0]*n_[1]);
@@ -223,51 +323,23 @@ void fiberCore::CellList::findPairs
         const int mx = axisNeighbours(0, kx, nbx);
         const int my = axisNeighbours(1, ky, nby);
         const int mz = axisNeighbours(2, kz, nbz);
-        const Vector3 iLo = I.lo.array() - range_;
-        const Vector3 iHi = I.hi.array() + range_;
-
+        int nLater = 0;
         for (int az = 0; az < mz; ++az)
         for (int ay = 0; ay < my; ++ay)
         for (int ax = 0; ax < mx; ++ax)
         {
             const int c = nbx[ax] + n_[0]*(nby[ay] + n_[1]*nbz[az]);
-            for (int q = cellStart_[c]; q < cellStart_[c + 1]; ++q)
+            if (c > cell && cellStart_[c] < cellStart_[c + 1])
             {
-                const CellItem& J = items_[q];
-                const int j = J.index;
-                // Each unordered pair once: j is in exactly one visited cell
-                if (j <= i || excludedPair(I.id, J.id, nExcluded_))
-                {
-                    continue;
-                }
-                const Vector3 dc = J.centre - I.centre;
-                const Vector3 shift = imageShift(dc);
-
-                // Cheapest reject: centres farther than lMax + range
-                if ((dc + shift).squaredNorm() > reach2)
-                {
-                    continue;
-                }
-
-                // Broad phase: axis boxes grown by range
-                if
-                (
-                    ((J.lo + shift).array() > iHi.array()).any()
-                 || ((J.hi + shift).array() < iLo.array()).any()
-                )
-                {
-                    continue;
-                }
-
-                // Narrow phase
-                ++nNarrow_;
-                Segment B = segments[j];
-                B.x0 += shift;
-                const ClosestPoints cp = closestPoints(segments[i], B);
-                if (cp.G.squaredNorm() < range2)
-                {
-                    found_.push_back(NeighbourPair{i, j, shift});
-                }
+                later[nLater++] = c;
+            }
+        }
+        for (int qi = begin; qi < end; ++qi)
+        {
+            scan(qi, qi + 1, end);
+            for (int m = 0; m < nLater; ++m)
+            {
+                scan(qi, cellStart_[later[m]], cellStart_[later[m] + 1]);
             }
         }
     }

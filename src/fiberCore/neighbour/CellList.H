@@ -105,6 +105,7 @@ private:
     std::vector<Vector3> lo_;
     std::vector<Vector3> hi_;
     std::vector<Vector3> centre_;
+    std::vector<Vector3> cc_;
 };
 
 } // End namespace fiberCore

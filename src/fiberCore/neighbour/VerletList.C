@@ -345,19 +345,10 @@ bool fiberCore::VerletList::update
     flow_ = nextFlow_;
     elapsed_ = 0.0;
     cells_.setRange(cutoff_ + skin_);
+    // (sorted by (i, j), CellList.H: the contact loads are summed in list
+    // order, and a list built at another moment, a restart builds its own,
+    // must sum the same pairs in the same order, to the bit)
     cells_.findPairs(segments, ids, pairs_);
-    // In index order, not the cells' order: the contact loads are summed
-    // in list order, and a list built at another moment (a restart builds
-    // its own) must sum the same pairs in the same order, to the bit
-    std::sort
-    (
-        pairs_.begin(),
-        pairs_.end(),
-        [](const NeighbourPair& a, const NeighbourPair& b)
-        {
-            return a.i < b.i || (a.i == b.i && a.j < b.j);
-        }
-    );
     ref0_.resize(N);
     ref1_.resize(N);
     for (std::size_t k = 0; k < N; ++k)
