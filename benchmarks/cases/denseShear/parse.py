@@ -101,9 +101,16 @@ def scaling(d):
                      r" (\d+) fiber pairs\).*?wall time per step ([-+0-9.eE]+) s", log)
     walls = sorted(float(s[3]) for s in seg[1:])
     cpu = re.findall(r"ExecutionTime = ([-+0-9.eE]+) s", log)
+    prof = re.findall(r"profile over (\d+) steps, CPU s per step: gather \S+"
+                      r" contacts (\S+) .*?, total (\S+);", log)
+    builds = re.findall(r"\(neighbour-list builds (\d+)\)", log)
     n = int(seg[-1][0])
     med = walls[len(walls) // 2] if walls else None
-    print(json.dumps({
+    rss = None
+    if os.path.exists(os.path.join(d, "rss.txt")):
+        m = re.search(r"peakRSS_kB (\d+)", open(os.path.join(d, "rss.txt")).read())
+        rss = int(m.group(1)) if m else None
+    res = {
         "benchmark": f"denseShear/costPerSegmentStep/{n}",
         "segments": n,
         "segment_pairs_in_cutoff": int(seg[-1][1]),
@@ -112,6 +119,38 @@ def scaling(d):
         "ns_per_segment_step": 1e9 * med / n if med else None,
         "cpu_s_run": float(cpu[-1]) if cpu else None,
         "steps": len(seg),
+        "list_builds": int(builds[-1]) if builds else None,
+        "peak_rss_kib": rss,
+    }
+    if prof:
+        res["cpu_s_per_step"] = float(prof[-1][2])
+        res["contacts_cpu_s_per_step"] = float(prof[-1][1])
+        res["us_per_segment_step_cpu"] = 1e6 * float(prof[-1][2]) / n
+        res["us_per_segment_step_contacts"] = 1e6 * float(prof[-1][1]) / n
+    print(json.dumps(res))
+    with open("scaling.jsonl", "a") as f:
+        f.write(json.dumps(res) + "\n")
+
+
+def scalingSummary(d):
+    runs = [json.loads(line) for line in open(os.path.join(d, "scaling.jsonl"))]
+    runs = [r for r in runs if r.get("us_per_segment_step_cpu")]
+    if not runs:
+        sys.exit("no scaling run with a profile")
+    cost = [r["us_per_segment_step_cpu"] for r in runs]
+    cont = [r["us_per_segment_step_contacts"] for r in runs]
+    r0, r1 = runs[-2:] if len(runs) > 1 else (runs[0], runs[0])
+    print(json.dumps({
+        "benchmark": "denseShear/costPerSegmentStep/summary",
+        "segments": [r["segments"] for r in runs],
+        "us_per_segment_step_cpu": cost,
+        "cost_ratio_max_over_min": max(cost) / min(cost),
+        "contacts_ratio_max_over_min": max(cont) / min(cont),
+        "target_cost_ratio": 1.5,
+        "kib_per_segment": ((r1["peak_rss_kib"] - r0["peak_rss_kib"])
+                            / (r1["segments"] - r0["segments"])
+                            if r1 is not r0 and r0["peak_rss_kib"] and r1["peak_rss_kib"]
+                            else None),
     }))
 
 
@@ -140,6 +179,18 @@ def neighbour(d, variant, gdt, strain):
         "segment_pairs_in_cutoff_last": int(pairs[-1]) if pairs else None,
         "wall_s_per_unit_strain": float(cpu[-1]) / reached if cpu and reached > 0 else None,
     }
+    # The skins the rule chose (skin auto runs: the dump hook's headers)
+    skins = []
+    sd = os.path.join(d, "skins")
+    if os.path.isdir(sd):
+        for f in sorted(os.listdir(sd)):
+            with open(os.path.join(sd, f)) as h:
+                m = re.search(r" skin (\S+) cutoff", h.readline())
+                if m:
+                    skins.append(float(m.group(1)))
+    if skins:
+        res["skin_m_mean"] = sum(skins) / len(skins)
+        res["skin_m_range"] = [min(skins), max(skins)]
     print(json.dumps(res))
 
 
@@ -148,6 +199,8 @@ if __name__ == "__main__":
         neighbour(sys.argv[2], sys.argv[3], sys.argv[4], float(sys.argv[5]))
     elif sys.argv[1] == "--scaling":
         scaling(sys.argv[2])
+    elif sys.argv[1] == "--scalingSummary":
+        scalingSummary(sys.argv[2])
     elif sys.argv[1] == "--summary":
         summary(sys.argv[2])
     else:

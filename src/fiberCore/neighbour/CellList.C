@@ -46,7 +46,21 @@ void fiberCore::CellList::findPairs
     std::vector<NeighbourPair>& out
 )
 {
+    std::vector<double> distance;
+    findPairs(segments, ids, out, distance);
+}
+
+
+void fiberCore::CellList::findPairs
+(
+    const std::vector<Segment>& segments,
+    const std::vector<SegmentId>& ids,
+    std::vector<NeighbourPair>& out,
+    std::vector<double>& distance
+)
+{
     out.clear();
+    distance.clear();
     found_.clear();
     found_.reserve(8*segments.size());
     nNarrow_ = 0;
@@ -271,9 +285,13 @@ void fiberCore::CellList::findPairs
         Segment B = segments[J.index];
         B.x0 += shift;
         const ClosestPoints cp = closestPoints(segments[I.index], B);
-        if (cp.G.squaredNorm() < range2)
+        const double G2 = cp.G.squaredNorm();
+        if (G2 < range2)
         {
-            found_.push_back(NeighbourPair{I.index, J.index, shift});
+            found_.push_back
+            (
+                Found{NeighbourPair{I.index, J.index, shift}, std::sqrt(G2)}
+            );
         }
     };
 
@@ -348,35 +366,42 @@ void fiberCore::CellList::findPairs
     // insertion sort): the contact loop walks the segments in order, and
     // the order of the pairs is independent of the cell layout
     cellStart_.assign(N + 1, 0);
-    for (const NeighbourPair& p : found_)
+    for (const Found& f : found_)
     {
-        ++cellStart_[p.i + 1];
+        ++cellStart_[f.pair.i + 1];
     }
     for (int k = 0; k < N; ++k)
     {
         cellStart_[k + 1] += cellStart_[k];
     }
-    out.resize(found_.size());
-    for (const NeighbourPair& p : found_)
+    sorted_.resize(found_.size());
+    for (const Found& f : found_)
     {
-        out[cellStart_[p.i]++] = p;
+        sorted_[cellStart_[f.pair.i]++] = f;
     }
     std::size_t begin = 0;
-    for (std::size_t q = 1; q <= out.size(); ++q)
+    for (std::size_t q = 1; q <= sorted_.size(); ++q)
     {
-        if (q == out.size() || out[q].i != out[begin].i)
+        if (q == sorted_.size() || sorted_[q].pair.i != sorted_[begin].pair.i)
         {
             for (std::size_t r = begin + 1; r < q; ++r)
             {
-                const NeighbourPair p = out[r];
+                const Found f = sorted_[r];
                 std::size_t t = r;
-                for (; t > begin && out[t - 1].j > p.j; --t)
+                for (; t > begin && sorted_[t - 1].pair.j > f.pair.j; --t)
                 {
-                    out[t] = out[t - 1];
+                    sorted_[t] = sorted_[t - 1];
                 }
-                out[t] = p;
+                sorted_[t] = f;
             }
             begin = q;
         }
+    }
+    out.resize(sorted_.size());
+    distance.resize(sorted_.size());
+    for (std::size_t q = 0; q < sorted_.size(); ++q)
+    {
+        out[q] = sorted_[q].pair;
+        distance[q] = sorted_[q].distance;
     }
 }

@@ -57,6 +57,15 @@ public:
         std::vector<NeighbourPair>& out
     );
 
+    //- The same, and each pair's axis-axis distance [m] (in out's order)
+    void findPairs
+    (
+        const std::vector<Segment>& segments,
+        const std::vector<SegmentId>& ids,
+        std::vector<NeighbourPair>& out,
+        std::vector<double>& distance
+    );
+
     //- Change the search range [m] (> 0) for the next search
     void setRange(double range);
 
@@ -101,7 +110,15 @@ private:
     std::vector<int> cellOf_;
     std::vector<int> cellStart_;
     std::vector<CellItem> items_;
-    std::vector<NeighbourPair> found_;
+    //- A pair found, with its axis-axis distance
+    struct Found
+    {
+        NeighbourPair pair;
+        double distance;
+    };
+
+    std::vector<Found> found_;
+    std::vector<Found> sorted_;
     std::vector<Vector3> lo_;
     std::vector<Vector3> hi_;
     std::vector<Vector3> centre_;

@@ -217,14 +217,17 @@ bool fiberCore::VerletList::unwrap(const std::vector<Segment>& segments)
     const Vector3 T = flow_.u0*elapsed_;
     const bool affine = E.squaredNorm() > 0.0 || T.squaredNorm() > 0.0;
     double limit = 0.5*skin_;
+    double sigma = 1.0;
     if (E.squaredNorm() > 0.0)
     {
-        limit = 0.5*(sigmaMinBound(E)*(cutoff_ + skin_) - cutoff_);
+        sigma = sigmaMinBound(E);
+        limit = 0.5*(sigma*(cutoff_ + skin_) - cutoff_);
         if (!(limit > 0.0))
         {
             return false;
         }
     }
+    double delta2 = 0.0;
     const double limit2 = limit*limit;
     const double plain2 = 0.25*skin_*skin_;
     bool plainValid = true;
@@ -277,12 +280,16 @@ bool fiberCore::VerletList::unwrap(const std::vector<Segment>& segments)
              && (d0 + a0).squaredNorm() <= plain2
              && (d1 + a1).squaredNorm() <= plain2;
         }
-        if (d0.squaredNorm() > limit2 || d1.squaredNorm() > limit2)
+        const double e2 = std::max(d0.squaredNorm(), d1.squaredNorm());
+        if (e2 > limit2)
         {
             return false;
         }
+        delta2 = std::max(delta2, e2);
     }
     nAffineReuses_ += !plainValid;
+    deltaMax_ = std::sqrt(delta2);
+    sigma_ = sigma;
     if (nWrapped == 0)
     {
         return true;
@@ -303,7 +310,7 @@ bool fiberCore::VerletList::unwrap(const std::vector<Segment>& segments)
             }
         }
     }
-    for (NeighbourPair& pr : pairs_)
+    for (NeighbourPair& pr : listed_)
     {
         const std::array<int, 3>& ni = wrap_[pr.i];
         const std::array<int, 3>& nj = wrap_[pr.j];
@@ -336,8 +343,15 @@ bool fiberCore::VerletList::update
             ids[k].fiber != refIds_[k].fiber
          || ids[k].index != refIds_[k].index;
     }
-    if (!rebuild && (frozen_ || unwrap(segments)))
+    if (!rebuild && frozen_)
     {
+        // (the test hook's stale list: all of it, whatever the motion)
+        pairs_ = listed_;
+        return false;
+    }
+    if (!rebuild && unwrap(segments))
+    {
+        prune();
         return false;
     }
 
@@ -348,7 +362,10 @@ bool fiberCore::VerletList::update
     // (sorted by (i, j), CellList.H: the contact loads are summed in list
     // order, and a list built at another moment, a restart builds its own,
     // must sum the same pairs in the same order, to the bit)
-    cells_.findPairs(segments, ids, pairs_);
+    cells_.findPairs(segments, ids, listed_, buildDistance_);
+    deltaMax_ = 0.0;
+    sigma_ = 1.0;
+    prune();
     ref0_.resize(N);
     ref1_.resize(N);
     for (std::size_t k = 0; k < N; ++k)
@@ -360,6 +377,27 @@ bool fiberCore::VerletList::update
     valid_ = true;
     ++nBuilds_;
     return true;
+}
+
+
+void fiberCore::VerletList::prune()
+{
+    // Now at least sigma d_b - 2 deltaMax apart (VerletList.H); 1e-9 of
+    // the bound covers the rounding of the distances
+    pairs_.clear();
+    if (!(sigma_ > 0.0))
+    {
+        pairs_ = listed_;
+        return;
+    }
+    const double keep = (cutoff_ + 2.0*deltaMax_)*(1.0 + 1e-9)/sigma_;
+    for (std::size_t q = 0; q < listed_.size(); ++q)
+    {
+        if (buildDistance_[q] <= keep)
+        {
+            pairs_.push_back(listed_[q]);
+        }
+    }
 }
 
 

@@ -168,10 +168,22 @@ public:
         valid_ = false;
     }
 
-    //- Candidate pairs (within cutoff + skin at the last build)
+    //- Candidate pairs: those of the list (within cutoff + skin at the
+    //  last build) that may be closer than cutoff now, sorted by (i, j).
+    //  Each listed pair keeps its axis distance d_b at the build; now it
+    //  is at least sigma(F) d_b - 2 delta_max (the argument of the rebuild
+    //  test), so a pair with d_b > (cutoff + 2 delta_max)/sigma(F) cannot
+    //  be in contact and is left out. The pairs dropped are beyond the
+    //  cut-off: the contact forces, summed in this order, do not change
     const std::vector<NeighbourPair>& pairs() const
     {
         return pairs_;
+    }
+
+    //- All listed pairs (within cutoff + skin at the last build)
+    const std::vector<NeighbourPair>& listedPairs() const
+    {
+        return listed_;
     }
 
     //- Narrow phase over the list: pairs closer than cutoff now
@@ -210,8 +222,12 @@ public:
 private:
 
     //- Take the periodic wraps since the build out of the displacement;
-    //  false when some segment moved beyond skin/2 even so
+    //  false when some segment moved beyond skin/2 even so. Sets
+    //  deltaMax_ and sigma_ (the bound's terms) when true
     bool unwrap(const std::vector<Segment>& segments);
+
+    //- pairs_: the listed pairs with d_b <= (cutoff + 2 deltaMax_)/sigma_
+    void prune();
 
     double cutoff_;
     double skin_;
@@ -227,7 +243,11 @@ private:
     LinearFlow flow_;
     LinearFlow nextFlow_;
     double elapsed_ = 0.0;
+    std::vector<NeighbourPair> listed_;
+    std::vector<double> buildDistance_;
     std::vector<NeighbourPair> pairs_;
+    double deltaMax_ = 0.0;
+    double sigma_ = 1.0;
     std::vector<Vector3> ref0_;
     std::vector<Vector3> ref1_;
     std::vector<SegmentId> refIds_;

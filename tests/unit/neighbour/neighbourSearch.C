@@ -18,6 +18,8 @@ Description
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace fiberCore;
 using namespace fiberCore::test;
 
@@ -220,6 +222,7 @@ void verletSequence(const PeriodicBox& box, const Vector3& L, unsigned seed)
     std::vector<NeighbourPair> contacts;
     const int nSteps = 60;
     int nContacts = 0;
+    int nPruned = 0;
     for (int step = 0; step < nSteps; ++step)
     {
         list.update(c.segments, c.ids);
@@ -228,6 +231,17 @@ void verletSequence(const PeriodicBox& box, const Vector3& L, unsigned seed)
         const std::set<PairKey> ref = bruteForcePairs(c.segments, c.ids, cutoff, box, 1);
         EXPECT_EQ(found, ref) << "step " << step;
         nContacts += static_cast<int>(ref.size());
+        // The candidates handed to the contact loads: a subset of the
+        // listed pairs (the brute-force check above ran on them), fewer
+        // while the list is young (pairs farther than the cut-off plus
+        // twice the displacement since the build are left out)
+        const std::set<PairKey> cand = keys(list.pairs(), box);
+        const std::set<PairKey> listed = keys(list.listedPairs(), box);
+        EXPECT_TRUE
+        (
+            std::includes(listed.begin(), listed.end(), cand.begin(), cand.end())
+        ) << "step " << step;
+        nPruned += list.pairs().size() < list.listedPairs().size();
         // Random steps of up to skin/10 per axis and 0.003 rad about the
         // first hinge (the far end moves <= 4 l 0.003): end points random-
         // walk past skin/2 after several steps, so the list is reused
@@ -236,6 +250,7 @@ void verletSequence(const PeriodicBox& box, const Vector3& L, unsigned seed)
     EXPECT_GT(nContacts, 5*nSteps);
     EXPECT_GT(list.nBuilds(), 3);
     EXPECT_LT(list.nBuilds(), nSteps/2);
+    EXPECT_GT(nPruned, nSteps/2);
 }
 
 } // End anonymous namespace
