@@ -181,7 +181,7 @@ def neighbour(d, variant, gdt, strain):
     }
     # The skins the rule chose (skin auto runs: the dump hook's headers)
     skins = []
-    sd = os.path.join(d, "skins")
+    sd = os.path.join(d.rstrip("/") + "-skins", "skins")
     if os.path.isdir(sd):
         for f in sorted(os.listdir(sd)):
             with open(os.path.join(sd, f)) as h:

@@ -34,7 +34,7 @@
 # FIBERFOAM_BENCH_SKINS ("0.25 0.5 1 2 4"): the skin scan (units of a,
 # affine test) at the same gdot dt, for the cost rule's beta
 # (docs/core-contact.md section 10); the auto runs report the skins the
-# rule chose (FIBERFOAM_NEIGHBOUR_DUMP every 10 steps).
+# rule chose (a second run with FIBERFOAM_NEIGHBOUR_DUMP every 10 steps).
 #------------------------------------------------------------------------------
 here="$(cd "${0%/*}" && pwd)" || exit 1
 runDir="$1"
@@ -123,15 +123,26 @@ do
             || fail "setup.py run $dir"
         unwrapHook=0
         affineHook=0
-        dump=
         [ "$variant" = wrapRebuild ] && unwrapHook=1
         case "$variant" in wrapRebuild|plainAuto) affineHook=1 ;; esac
-        [ "$skin" = auto ] && dump="10 skins"
-        (
-            cd "$dir" && FIBERFOAM_NEIGHBOUR_NOUNWRAP=$unwrapHook \
-                FIBERFOAM_NEIGHBOUR_NOAFFINE=$affineHook \
-                FIBERFOAM_NEIGHBOUR_DUMP="$dump" fiberFoam >log.fiberFoam 2>&1
-        ) || fail "fiberFoam ($dir/log.fiberFoam)"
+        # skin auto: a second run of the same case with the dump hook gives
+        # the skins the rule chose (the dumps would count in the timing)
+        runs="$dir"
+        if [ "$skin" = auto ]
+        then
+            cp -r "$dir" "$dir-skins" || exit 1
+            runs="$dir $dir-skins"
+        fi
+        for run in $runs
+        do
+            dump=
+            [ "$run" = "$dir-skins" ] && dump="10 skins"
+            (
+                cd "$run" && FIBERFOAM_NEIGHBOUR_NOUNWRAP=$unwrapHook \
+                    FIBERFOAM_NEIGHBOUR_NOAFFINE=$affineHook \
+                    FIBERFOAM_NEIGHBOUR_DUMP="$dump" fiberFoam >log.fiberFoam 2>&1
+            ) || fail "fiberFoam ($run/log.fiberFoam)"
+        done
         "$PYTHON" "$here/parse.py" --neighbour "$dir" "$variant" "$gdt" "$strain" \
             || fail "parse.py --neighbour $dir"
     done
