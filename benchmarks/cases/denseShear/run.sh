@@ -18,7 +18,7 @@
 # A run is stopped at its first per-step guard violation.
 # FIBERFOAM_BENCH_SCALING ("625 6250"): fiber counts of the cost-per-segment-
 # step runs (x 16 segments: 1e4 and 1e5; 62500 gives 1e6 segments, about
-# 4 min more and 1.5 GiB), the same fibers at 16 % in a box grown with the
+# 5 min more and 4.7 GiB), the same fibers at 16 % in a box grown with the
 # count; profile on, peak RSS, and a summary line: the largest over the
 # smallest CPU s per segment-step (O(N) if within 1.5).
 # FIBERFOAM_BENCH_NEIGHBOUR ("2.5e-3 1e-2"): gdot dt of the neighbour-list
