@@ -266,16 +266,31 @@ void Foam::fiberParallel::checkFlowCase
     }
     const dictionary& coeffs = fp.subDict(model + "Coeffs");
     const fileName dir(flowProviderModels::flowCaseDir(coeffs, mesh));
+    if (flowCaseParts::decomposed(coeffs, dir))
+    {
+        // Stage 2' (flowCaseParts.H): each processor its own part, checked
+        // here before any mesh is read (timeSeries stops in its
+        // constructor: not built)
+        if (model == "frozen")
+        {
+            flowCaseParts::checkParts(coeffs, dir, mesh);
+            Info<< "    parallel run: each processor reads its own part"
+                << " (processorN) of the decomposed flow case " << dir
+                << " (decomposed like the fiber case: checked)" << nl;
+        }
+        return;
+    }
     if (!isDir(dir/"constant"/"polyMesh"))
     {
         FatalIOErrorInFunction(coeffs)
             << "Parallel run: the flow case " << dir << " (keyword case) has"
             << " no constant/polyMesh"
             << (isDir(dir/"processor0") ? " (it is decomposed only)" : "")
-            << ". In this build every processor reads the whole flow case"
-            << " (the samples are those of a serial run)." << nl
-            << "Reconstruct it first: reconstructPar -case " << dir
-            << exit(FatalIOError);
+            << ", and keyword decomposed false makes every processor read it"
+            << " whole." << nl
+            << "Reconstruct it (reconstructPar -case " << dir << "), or"
+            << " remove decomposed false (each processor then reads its own"
+            << " part, decomposed like the fiber case)" << exit(FatalIOError);
     }
     Info<< "    parallel run: every processor reads the whole flow case "
         << dir << " (undecomposed: each sample as in serial)" << nl;

@@ -71,8 +71,9 @@ label start
     const bool across
 );
 
-//- Before the flow provider is built: a frozen or timeSeries flow case is
-//  read whole by every processor; stop if it is only decomposed
+//- Before the flow provider is built: a decomposed frozen flow case is
+//  read by parts, checked to be decomposed like the fiber case; an
+//  undecomposed one is read whole by every processor (flowCaseParts.H)
 void checkFlowCase(const dictionary& properties, const fvMesh& mesh);
 
 //- Scatter: a segment s that stopped on a boundary face short of its

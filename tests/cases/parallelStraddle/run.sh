@@ -148,7 +148,7 @@ setupCase frozen
 (
     cd frozen/par || exit 1
     par fiberFoam fiberFoam || { tail -30 log.fiberFoam 1>&2; fail "mpirun fiberFoam -parallel (frozen)"; }
-    grep -q "not the fiber case's mesh (octree search)" log.fiberFoam \
+    grep -q "every processor reads the whole flow case" log.fiberFoam \
         || fail "the parallel run did not read the flow case whole"
     runStep reconstructPar
 ) || fail "parallel frozen run"

@@ -210,7 +210,8 @@ Foam::flowLevel::flowLevel
     const fileName& caseDir,
     const word& UName,
     const scalar rho,
-    const dictionary& coeffs
+    const dictionary& coeffs,
+    const word& part
 )
 :
     UName_(UName),
@@ -225,7 +226,9 @@ Foam::flowLevel::flowLevel
         (
             Time::controlDictName,
             caseDir.path(),
-            caseDir.name(),
+            // (a processorN case name: a processor case, whose system and
+            // constant dictionaries are the parent case's)
+            part.empty() ? fileName(caseDir.name()) : caseDir.name()/part,
             "system",
             "constant",
             false,

@@ -123,13 +123,17 @@ public:
 
         //- Open the case caseDir (the mesh of its first time or
         //  constant), the interpolation selected from coeffs (kept by
-        //  reference: it must outlive the level)
+        //  reference: it must outlive the level); part: the processor
+        //  directory of a decomposed case to read (processorN, its
+        //  system and constant dictionaries from the case's own), empty:
+        //  the whole case (flowCaseParts.H)
         flowLevel
         (
             const fileName& caseDir,
             const word& UName,
             const scalar rho,
-            const dictionary& coeffs
+            const dictionary& coeffs,
+            const word& part = word::null
         );
 
 

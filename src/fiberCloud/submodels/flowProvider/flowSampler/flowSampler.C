@@ -8,6 +8,7 @@
 #include "fiberSegment.H"
 #include "Cloud.H"
 #include "cyclicPolyPatch.H"
+#include "flowCaseParts.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -123,7 +124,11 @@ Foam::label Foam::flowSampler::segmentCell(const int k) const
     const fiberCore::Vector3 c = x_[k] + 0.5*l_[k]*p_[k];
     const point pc(c.x(), c.y(), c.z());
     label celli = -1;
-    if (sameMesh_ && fiberCells_[k] >= 0)
+    if
+    (
+        sameMesh_ && fiberCells_[k] >= 0
+     && (!checkCentres_ || centreInCell(pc, fiberCells_[k]))
+    )
     {
         celli = fiberCells_[k];
     }
@@ -163,6 +168,31 @@ Foam::label Foam::flowSampler::segmentCell(const int k) const
 bool Foam::flowSampler::inFiberMesh(const point& pt) const
 {
     return fiberMesh_.findCell(pt) >= 0;
+}
+
+
+bool Foam::flowSampler::centreInCell(const point& pt, const label celli)
+    const
+{
+    // The walk's test (fiberChainMap) with a margin above its round-off:
+    // a centre the walk placed in the cell passes; one beyond a processor
+    // face (held by another processor) does not
+    const vectorField& Cf = flowMesh_.faceCentres();
+    const vectorField& Sf = flowMesh_.faceAreas();
+    const labelList& own = flowMesh_.faceOwner();
+    const point& C = flowMesh_.cellCentres()[celli];
+    const scalar m = 1e-9*(mag(C) + cbrt(flowMesh_.cellVolumes()[celli]));
+    for (const label facei : flowMesh_.cells()[celli])
+    {
+        // beyond the plane by more than m: d > m |Sf| (no square root)
+        const scalar d = ((pt - Cf[facei]) & Sf[facei])
+            *(own[facei] == celli ? 1 : -1);
+        if (d > 0 && d*d > m*m*magSqr(Sf[facei]))
+        {
+            return false;
+        }
+    }
+    return true;
 }
 
 
@@ -477,6 +507,7 @@ Foam::flowSampler::flowSampler
     shifts_(periodicTransforms(flowMesh)),
     searchBox_(flowMesh.bounds()),
     sameMesh_(&flowMesh == &fiberMesh),
+    checkCentres_(false),
     seed_(-1),
     x_(nullptr),
     p_(nullptr),
@@ -488,12 +519,25 @@ Foam::flowSampler::flowSampler
     nStepUncovered_(0),
     nPrevStep_(0)
 {
+    const scalar tol = 1e-9*mag(flowMesh.bounds().span());
     if (!sameMesh_ && flowMesh.nCells() == fiberMesh.nCells())
     {
-        const scalar tol = 1e-9*mag(flowMesh.bounds().span());
-        sameMesh_ =
-            max(mag(flowMesh.cellCentres() - fiberMesh.cellCentres())) <= tol;
+        // (local: on a processor of a parallel run, its own cells; no
+        // reduction, the decomposed parts are compared one by one)
+        sameMesh_ = fiberMesh.nCells() == 0
+         || max(mag(flowMesh.cellCentres() - fiberMesh.cellCentres())) <= tol;
     }
+    if (!sameMesh_)
+    {
+        // A parallel run on the undecomposed flow case of the fiber case's
+        // undecomposed mesh: its cells by cellProcAddressing
+        cellMap_ = flowCaseParts::cellMap(fiberMesh, flowMesh, tol);
+        sameMesh_ = !cellMap_.empty();
+    }
+    // A segment's cell on another processor's side (parallel run, a
+    // separate flow case): checked. (The live provider samples the fiber
+    // mesh itself, as before)
+    checkCentres_ = Pstream::parRun() && sameMesh_ && &flowMesh != &fiberMesh;
     // (grown by far more than the search's tolerances)
     searchBox_.inflate(1e-6);
 }
@@ -505,7 +549,7 @@ Foam::label Foam::flowSampler::flowCell(const label celli) const
 {
     if (sameMesh_)
     {
-        return celli;
+        return mapped(celli);
     }
     const point& pt = fiberMesh_.C()[celli];
     const label flowi = search_.findCell(pt, -1);
@@ -595,14 +639,18 @@ void Foam::flowSampler::setFiber
 ) const
 {
     nSeg_ = cells.size();
-    fiberCells_.assign(cells.begin(), cells.end());
+    fiberCells_.resize(nSeg_);
+    for (int k = 0; k < nSeg_; ++k)
+    {
+        fiberCells_[k] = mapped(cells[k]);
+    }
     x_ = x;
     p_ = p;
     l_ = l;
     segCell_.assign(nSeg_, -2);
     segShift_.assign(nSeg_, -1);
     segUncovered_.assign(nSeg_, 0);
-    seed_ = (sameMesh_ && nSeg_) ? cells[0] : -1;
+    seed_ = (sameMesh_ && nSeg_) ? fiberCells_[0] : -1;
 }
 
 

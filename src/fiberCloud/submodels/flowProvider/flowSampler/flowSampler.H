@@ -43,7 +43,18 @@ Description
 
     The segment cells seed the search only when the fiber case's mesh is
     the flow mesh (same cell count and cell centres to 1e-9 of the domain
-    size); on another mesh every location is an octree search.
+    size: in a parallel run also a processor's part of a flow case
+    decomposed like the fiber case), or when the fiber case's
+    cellProcAddressing maps its cells onto the flow mesh (a parallel run
+    reading the undecomposed flow case of the fiber case's undecomposed
+    mesh: every mapped cell centre within that tolerance; flowCaseParts.H);
+    on another mesh every location is an octree search. In a parallel run
+    a segment's cell is used only when its centre lies in it (behind every
+    face plane, to 1e-9 of the cell's size and place): the centre of a
+    segment held by another processor (a fiber across processors) is
+    located instead, and on a processor's part of the flow case it lies
+    outside: counted (nOutside), which stops the run
+    (fiberParallel::stepFiber).
 
     Coverage (another mesh only: on the fiber case's own mesh a point
     outside is a fiber beyond an outlet or a wall, which the cloud
@@ -113,8 +124,16 @@ class flowSampler
         //  point beyond it is in no cell
         boundBox searchBox_;
 
-        //- The fiber case's cells are the flow mesh's cells
+        //- The fiber case's cells are the flow mesh's cells (through
+        //  cellMap_ when it is not empty)
         bool sameMesh_;
+
+        //- The flow cell of each fiber case cell (cellProcAddressing;
+        //  empty: the same numbering)
+        labelList cellMap_;
+
+        //- A segment's cell is checked to hold its centre (parallel)
+        bool checkCentres_;
 
         //- Seed of the next point location (flow mesh cell, -1: none)
         mutable label seed_;
@@ -181,6 +200,16 @@ class flowSampler
 
         //- Point pt (outside the flow mesh) lies in the fiber case's mesh
         bool inFiberMesh(const point& pt) const;
+
+        //- The flow cell of fiber case cell celli (same mesh; -1 stays)
+        label mapped(const label celli) const
+        {
+            return (celli < 0 || cellMap_.empty()) ? celli : cellMap_[celli];
+        }
+
+        //- Flow cell celli holds pt: behind each face plane to a margin
+        //  of 1e-9 of the cell's size and distance from the origin
+        bool centreInCell(const point& pt, const label celli) const;
 
         //- Start the counts of a new step (checking the last one's)
         void startStep() const;
@@ -299,6 +328,19 @@ public:
         label nOutside() const
         {
             return nOutside_;
+        }
+
+        //- The fiber case cells are mapped by cellProcAddressing
+        bool mappedCells() const
+        {
+            return !cellMap_.empty();
+        }
+
+        //- The flow cell of fiber case cell celli where a point location
+        //  may start (same mesh), else -1
+        label hintCell(const label celli) const
+        {
+            return sameMesh_ ? mapped(celli) : -1;
         }
 
         //- The flow mesh's cell of cell celli of the fiber case's mesh:

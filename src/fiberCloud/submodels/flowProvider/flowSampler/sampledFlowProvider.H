@@ -70,6 +70,37 @@ protected:
         sampler_->checkCoverage(coeffs_);
     }
 
+    //- How the samples find their cells in this run, for the log (every
+    //  processor calls it: a reduction in a parallel run); part: the
+    //  processor part of the flow case read (flowCaseParts.H), or empty
+    string samplePath(const word& part) const
+    {
+        if (!Pstream::parRun())
+        {
+            return sampler_->sameMesh() ? "the fiber case's mesh"
+              : "not the fiber case's mesh (octree search)";
+        }
+        const bool mapped =
+            returnReduce(sampler_->mappedCells(), andOp<bool>());
+        const bool same = returnReduce(sampler_->sameMesh(), andOp<bool>());
+        if (!part.empty())
+        {
+            return "each processor reads its processorN part, decomposed"
+                " like the fiber case: the segments' own cells, no search";
+        }
+        if (mapped)
+        {
+            return "every processor reads the whole flow case, the fiber"
+                " case's cells mapped onto it by cellProcAddressing (no"
+                " search)";
+        }
+        return same ? "every processor reads the whole flow case, on the"
+            " fiber case's mesh"
+          : "every processor reads the whole flow case, octree search (its"
+            " mesh is not the fiber case's undecomposed mesh, or a"
+            " processor has no cellProcAddressing)";
+    }
+
 
 public:
 

@@ -6,6 +6,7 @@
 #include "frozen.H"
 #include "addToRunTimeSelectionTable.H"
 #include "OSspecific.H"
+#include "flowCaseParts.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -138,6 +139,52 @@ Foam::instant Foam::flowProviderModels::frozen::flowTime
 }
 
 
+const Foam::matrixFractionField&
+Foam::flowProviderModels::frozen::alpha() const
+{
+    if (!alpha_.valid())
+    {
+        alpha_.reset
+        (
+            new matrixFractionField
+            (
+                level_->mesh(), level_->interp().perPoint()
+            )
+        );
+        alpha_->update(level_->alpha1(), 0);
+    }
+    return alpha_();
+}
+
+
+void Foam::flowProviderModels::frozen::checkPartTime(const instant& t) const
+{
+    // time latestTime on the parts while the undecomposed case holds a
+    // later time (decomposePar writes only the start time by default):
+    // the parts' time is not the flow meant
+    ITstream& is = coeffs_.lookup("time", keyType::LITERAL);
+    const token tok(is);
+    if (!tok.isWord())
+    {
+        return;
+    }
+    for (const instant& i : TimePaths::findTimes(caseDir_, "constant"))
+    {
+        if (i.name() != "constant" && i.value() > t.value())
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "time latestTime of the decomposed flow case " << caseDir_
+                << " (keyword case): its parts' latest time is " << t.name()
+                << ", its undecomposed case has the later time " << i.name()
+                << " (decomposePar writes the start time only, unless told)."
+                << nl << "Decompose that time (decomposePar -latestTime -case "
+                << caseDir_ << "), or name the time (keyword time)"
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::flowProviderModels::frozen::frozen
@@ -151,17 +198,42 @@ Foam::flowProviderModels::frozen::frozen
     caseDir_(flowCaseDir(coeffs_, mesh))
 {
     const word UName(coeffs_.getOrDefault<word>("U", "U"));
-    level_.reset(new flowLevel(caseDir_, UName, rho_, coeffs_));
+    const word part(flowCaseParts::part(coeffs_, caseDir_));
+    if (!part.empty())
+    {
+        // (the parts' counts were checked by fiberParallel::checkFlowCase)
+        flowCaseParts::checkNoFiberAcross(coeffs_, caseDir_, mesh);
+    }
+    level_.reset(new flowLevel(caseDir_, UName, rho_, coeffs_, part));
     const instant t(flowTime(level_->times()));
+    if (!part.empty())
+    {
+        checkPartTime(t);
+    }
     Info<< "        case " << caseDir_ << ", time " << t.name()
         << ", field " << UName << endl;
     level_->load(t);
     makeSampler(level_->mesh(), caseDir_);
+    if (!part.empty())
+    {
+        flowCaseParts::checkSameCells
+        (
+            coeffs_, caseDir_, sampler_->sameMesh(), level_->mesh(), mesh
+        );
+    }
 
     const volScalarField& eta = level_->eta();
-    Info<< "        flow mesh " << level_->mesh().nCells() << " cells, "
-        << (sampler_->sameMesh() ? "the fiber case's mesh"
-            : "not the fiber case's mesh (octree search)")
+    const string path(samplePath(part));
+    if (!part.empty() && level_->twoPhase())
+    {
+        // Its point interpolation exchanges processor-boundary values:
+        // made here, on every processor, not at a first use on some
+        alpha();
+    }
+    Info<< "        flow mesh "
+        << (part.empty() ? level_->mesh().nCells()
+          : returnReduce(level_->mesh().nCells(), sumOp<label>()))
+        << " cells, " << path.c_str()
         << "; eta " << gMin(eta.primitiveField()) << " .. "
         << gMax(eta.primitiveField()) << " Pa s"
         << (level_->twoPhase() ? " (two-phase mixture mu)" : "") << endl;
@@ -218,18 +290,7 @@ Foam::scalar Foam::flowProviderModels::frozen::matrixFractionAt
         gradAlpha = Zero;
         return 1;
     }
-    if (!alpha_.valid())
-    {
-        alpha_.reset
-        (
-            new matrixFractionField
-            (
-                level_->mesh(), level_->interp().perPoint()
-            )
-        );
-        alpha_->update(level_->alpha1(), 0);
-    }
-    return alpha_->value(x, sampler_->sameMesh() ? celli : -1, gradAlpha);
+    return alpha().value(x, sampler_->hintCell(celli), gradAlpha);
 }
 
 

@@ -35,6 +35,7 @@ Usage
             U             U;              // optional, field name
             interpolation cellPoint;      // optional: cellCentreGradient
             maxOutsideShare 0.5;          // optional, see below
+            decomposed    true;           // optional, parallel runs only
         }
     }
     \endverbatim
@@ -46,7 +47,18 @@ Usage
         U        | name of the velocity field            | no      | U
         interpolation | cellPoint or cellCentreGradient  | no      | cellPoint
         maxOutsideShare | largest share of segments / samples in the fiber mesh outside the flow mesh, (0, 1] | no | 0.5
+        decomposed | parallel run: each processor reads its processorN part of the flow case (else the whole case) | no | the flow case has processor0
     \endtable
+
+    Parallel runs (docs/parallel.md "Stage 2'", flowCaseParts.H): a flow
+    case decomposed like the fiber case is read by parts, each processor
+    its own, checked at start-up (the same number of processors, the same
+    counts and cells per processor; latestTime of the parts not older
+    than a time of the undecomposed case); the samples use the segments'
+    own cells. Fibers across processors need the whole flow case
+    (decomposed false): with parts they stop the run. An undecomposed flow
+    case is read whole by every processor, its cells found through the
+    fiber case's cellProcAddressing when it is the fiber case's mesh.
 
     Checked at start-up: the case directory and its system/controlDict,
     the time, the field U (a missing file lists the files of that time),
@@ -68,6 +80,7 @@ SourceFiles
 #include "sampledFlowProvider.H"
 #include "flowLevel.H"
 #include "matrixFractionField.H"
+#include "flowCaseParts.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -106,6 +119,13 @@ class frozen
 
         //- The flow case's time of the "time" entry
         instant flowTime(const instantList& times) const;
+
+        //- A decomposed flow case read at latestTime t: stop when its
+        //  undecomposed case has a later time
+        void checkPartTime(const instant& t) const;
+
+        //- alpha1 at points (two phases; made on first use)
+        const matrixFractionField& alpha() const;
 
 
 public:

@@ -5,6 +5,7 @@
 
 #include "timeSeries.H"
 #include "frozen.H"
+#include "flowCaseParts.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -108,6 +109,24 @@ Foam::flowProviderModels::timeSeries::timeSeries
     alphaIndex_(-1)
 {
     const word UName(coeffs_.getOrDefault<word>("U", "U"));
+    if (flowCaseParts::decomposed(coeffs_, caseDir_))
+    {
+        // A level is read when the fibers reach its time, on the
+        // processors whose fibers sample it; a decomposed part's read
+        // exchanges processor-boundary values (the mesh, the gradient,
+        // the point interpolation), which needs every processor at once
+        FatalIOErrorInFunction(coeffs_)
+            << "Parallel run: the timeSeries flow case " << caseDir_
+            << " (keyword case) is decomposed (processor directories, or"
+            << " keyword decomposed true): reading a decomposed time series"
+            << " is not built (docs/parallel.md \"Stage 2'\"; frozen reads"
+            << " its decomposed parts)." << nl
+            << "Reconstruct the flow case (reconstructPar -case " << caseDir_
+            << ") and set decomposed false in flowProvider/"
+            << coeffs_.dictName() << " of constant/fiberCloudProperties"
+            << " (or remove its processor directories): every processor then"
+            << " reads it whole" << exit(FatalIOError);
+    }
     for (label k = 0; k < 2; ++k)
     {
         level_[k].reset(new flowLevel(caseDir_, UName, rho_, coeffs_));
@@ -162,9 +181,9 @@ Foam::flowProviderModels::timeSeries::timeSeries
     // The mesh of the first level locates the points
     level(0, -1);
     makeSampler(level_[0]->mesh(), caseDir_);
+    const string path(samplePath(word::null));
     Info<< "        flow mesh " << level_[0]->mesh().nCells() << " cells, "
-        << (sampler_->sameMesh() ? "the fiber case's mesh"
-            : "not the fiber case's mesh (octree search)")
+        << path.c_str()
         << (level_[0]->twoPhase() ? "; two-phase mixture mu" : "") << endl;
 }
 
@@ -259,7 +278,7 @@ Foam::scalar Foam::flowProviderModels::timeSeries::matrixFractionAt
     const scalar t0 = times_[i].value();
     const scalar t1 = times_[i + 1].value();
     const scalar w = min(max((t - t0)/(t1 - t0), 0), 1);
-    const label hint = sampler_->sameMesh() ? celli : -1;
+    const label hint = sampler_->hintCell(celli);
     vector g0, g1;
     const scalar a0 = alphaLevel(i, i + 1).value(x, hint, g0);
     const scalar a1 = alphaLevel(i + 1, i).value(x, hint, g1);
