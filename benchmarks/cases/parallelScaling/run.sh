@@ -118,7 +118,7 @@ for n, log in zip(("1", "2", "2d"), logs):
         out["segments_per_processor"] = m.group(1)
         g = m.group(1)     # (49912 50088), or 2{50000} when equal
         u = re.search(r"\{(\d+)\}", g)
-        mine = int(u.group(1)) if u else int(re.findall(r"\d+", g)[0])
+        mine = int(u.group(1)) if u else int(re.findall(r"\d+", g.split("(")[-1])[0])
     out[f"sample_us_per_segment_step_{n}"] = 1e6*float(sample[-1])/mine
     path = re.search(r"flow mesh \d+ cells, ([^;]+);", text)
     if path:

@@ -127,7 +127,13 @@ Foam::label Foam::flowSampler::segmentCell(const int k) const
     if
     (
         sameMesh_ && fiberCells_[k] >= 0
-     && (!checkCentres_ || centreInCell(pc, fiberCells_[k]))
+     && (
+            !checkCentres_
+         || centreInCell
+            (
+                image(pc, nearestImage(pc, fiberCells_[k])), fiberCells_[k]
+            )
+        )
     )
     {
         celli = fiberCells_[k];
@@ -150,6 +156,18 @@ Foam::label Foam::flowSampler::segmentCell(const int k) const
 
     // The particle lies in the mesh, the unwrapped chain may not: the
     // image of the centre closest to the cell centre
+    segCell_[k] = celli;
+    segShift_[k] = nearestImage(pc, celli);
+    return celli;
+}
+
+
+Foam::label Foam::flowSampler::nearestImage
+(
+    const point& pc,
+    const label celli
+) const
+{
     const point& cc = flowMesh_.C()[celli];
     label best = -1;
     forAll(shifts_, j)
@@ -159,9 +177,7 @@ Foam::label Foam::flowSampler::segmentCell(const int k) const
             best = j;
         }
     }
-    segCell_[k] = celli;
-    segShift_[k] = best;
-    return celli;
+    return best;
 }
 
 

@@ -49,8 +49,9 @@ Description
     reading the undecomposed flow case of the fiber case's undecomposed
     mesh: every mapped cell centre within that tolerance; flowCaseParts.H);
     on another mesh every location is an octree search. In a parallel run
-    a segment's cell is used only when its centre lies in it (behind every
-    face plane, to 1e-9 of the cell's size and place): the centre of a
+    a segment's cell is used only when its centre (its periodic image
+    next to the cell) lies in it (behind every face plane, to 1e-9 of the
+    cell's size and place): the centre of a
     segment held by another processor (a fiber across processors) is
     located instead, and on a processor's part of the flow case it lies
     outside: counted (nOutside), which stops the run
@@ -197,6 +198,10 @@ class flowSampler
 
         //- The flow cell of segment k (located on first use)
         label segmentCell(const int k) const;
+
+        //- The transform (index in shifts_, -1: none) taking pc to its
+        //  image nearest to the centre of cell celli
+        label nearestImage(const point& pc, const label celli) const;
 
         //- Point pt (outside the flow mesh) lies in the fiber case's mesh
         bool inFiberMesh(const point& pt) const;

@@ -53,7 +53,16 @@ Usage
         U        | name of the velocity field            | no      | U
         interpolation | cellPoint or cellCentreGradient  | no      | cellPoint
         maxOutsideShare | see frozen.H                    | no      | 0.5
+        decomposed | parallel run: read the processorN parts (not built: stops) or the whole case | no | the flow case has processor0
     \endtable
+
+    Parallel runs read the whole flow case on every processor (its cells
+    through the fiber case's cellProcAddressing when it is the fiber
+    case's undecomposed mesh, flowCaseParts.H). A decomposed flow case
+    stops the run at start-up: a level is read when the fibers reach its
+    time, on the processors whose fibers sample it, and a part's read
+    exchanges processor-boundary values with the neighbours, which needs
+    every processor at once (docs/parallel.md "Stage 2'").
 
 SourceFiles
     timeSeries.C
