@@ -188,4 +188,45 @@ foamDictionary -entry flowProvider/timeSeriesCoeffs -set '{ case "../couette"; }
     timeSeries/constant/fiberCloudProperties >/dev/null || fail "timeSeriesCoeffs"
 mustStop timeSeries "timeSeries on a decomposed flow case" \
     "reading a decomposed time series is not built"
+# A fiber carried onto the cut during the run, on a 3-D mesh (the persistent
+# path, where fibers may cross processors with the whole flow case): the
+# parallelStraddle frozen shear (u = (y, 0, 0) at the cell centres) with
+# its fiber 1 only (L 0.6 along x from x = -1.2 at y = 0.4, 0.4 m/s), the
+# flow case decomposed like the fiber case. Its samples reach processor 1's
+# cells at about 1.5 s: cellPoint locates each sample point (outside the
+# part), cellCentreGradient checks each segment's centre in its cell (a
+# centre held by processor 1 is outside the part); both stop with stage
+# 1's message for samples outside a processor's flow mesh.
+"$PYTHON" "$testDir/../parallelStraddle/setup.py" carried/case "$testDir/../fiberCases" frozen \
+    || fail "setup.py (carried)"
+(
+    cd carried/flow || exit 1
+    runStep blockMesh
+    cp ../case/system/decomposeParDict system/ || exit 1
+    runStep decomposePar -latestTime
+) || fail "the decomposed frozen shear (carried/flow)"
+(
+    cd carried/case || exit 1
+    awk -F, 'NR == 1 || $1 == 1' constant/fibers.csv > fibers1.csv || exit 1
+    mv fibers1.csv constant/fibers.csv || exit 1
+    runStep blockMesh
+    runStep fiberSeed
+    runStep decomposePar
+) || fail "the carried fiber case"
+for interp in cellPoint cellCentreGradient
+do
+    cp -r carried/case "carried/$interp"
+    setFlow "carried/$interp" frozenCoeffs/interpolation "$interp"
+    (
+        cd "carried/$interp" || exit 1
+        if par fiberFoam fiberFoam
+        then
+            fail "fiberFoam -parallel ran on with a fiber carried onto the cut ($interp)"
+        fi
+        grep -q "each processor reads its processorN part" log.fiberFoam \
+            || { cat log.fiberFoam 1>&2; fail "the carried run did not read the parts ($interp)"; }
+        grep -Eq "Fiber 1, step from time 1\.[3-6][0-9]*: [0-9]+ flow samples lie outside the flow mesh of processor 0" \
+            log.fiberFoam || { tail -40 log.fiberFoam 1>&2; fail "no message for the fiber carried onto the cut ($interp)"; }
+    ) || exit 1
+done
 echo "parallelFlowCase: passed"

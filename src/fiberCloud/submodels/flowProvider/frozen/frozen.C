@@ -213,6 +213,22 @@ Foam::flowProviderModels::frozen::frozen
     Info<< "        case " << caseDir_ << ", time " << t.name()
         << ", field " << UName << endl;
     level_->load(t);
+    if (!part.empty())
+    {
+        // What a sample may make on first use and that exchanges
+        // processor-face data with the neighbours: made here, on every
+        // processor, not inside one processor's fiber step
+        const fvMesh& fm = level_->mesh();
+        (void)fm.tetBasePtIs();
+        (void)fm.geometricD();
+        (void)fm.solutionD();
+        (void)fm.globalData();
+        (void)fm.C();       // (its processor patch values are exchanged)
+        (void)fm.Cf();
+        (void)fm.Sf();
+        (void)fm.magSf();
+        (void)fm.V();
+    }
     makeSampler(level_->mesh(), caseDir_);
     if (!part.empty())
     {
