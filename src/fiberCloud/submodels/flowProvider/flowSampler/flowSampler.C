@@ -169,6 +169,13 @@ Foam::label Foam::flowSampler::nearestImage
 ) const
 {
     const point& cc = flowMesh_.C()[celli];
+    if (magSqr(pc - cc) < identityRadius2_)
+    {
+        // Nearer the cell centre than half the shortest translation: every
+        // image is farther (|pc + s - cc| >= |s| - |pc - cc|), so the loop
+        // would keep -1
+        return -1;
+    }
     label best = -1;
     forAll(shifts_, j)
     {
@@ -521,6 +528,7 @@ Foam::flowSampler::flowSampler
     shareKeyword_(shareKeyword),
     search_(flowMesh),
     shifts_(periodicTransforms(flowMesh)),
+    identityRadius2_(0),
     searchBox_(flowMesh.bounds()),
     sameMesh_(&flowMesh == &fiberMesh),
     checkCentres_(false),
@@ -536,6 +544,16 @@ Foam::flowSampler::flowSampler
     nPrevStep_(0)
 {
     const scalar tol = 1e-9*mag(flowMesh.bounds().span());
+    if (shifts_.size() && !anyRotates(shifts_))
+    {
+        // 0.45 of the shortest translation, not 0.5: far from a tie
+        scalar sMin = GREAT;
+        for (const periodicTransform& T : shifts_)
+        {
+            sMin = min(sMin, mag(T.s));
+        }
+        identityRadius2_ = sqr(0.45*sMin);
+    }
     if (!sameMesh_ && flowMesh.nCells() == fiberMesh.nCells())
     {
         // (local: on a processor of a parallel run, its own cells; no

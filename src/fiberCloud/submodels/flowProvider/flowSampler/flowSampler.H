@@ -121,6 +121,10 @@ class flowSampler
         //- Transforms of the flow mesh's periodic (cyclic) pairs
         List<periodicTransform> shifts_;
 
+        //- Translations only: within this squared distance of its cell's
+        //  centre a point is its own nearest image (0: test every one)
+        scalar identityRadius2_;
+
         //- The flow mesh's bounding box, grown by 1e-6 of its size: a
         //  point beyond it is in no cell
         boundBox searchBox_;
