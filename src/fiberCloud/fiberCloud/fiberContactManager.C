@@ -29,6 +29,10 @@ Foam::fiberContactManager::fiberContactManager
     contact_(contact),
     friction_(friction),
     wall_(wall),
+    inOrder_(true),
+    nCross_(0),
+    nCrossSteps_(0),
+    largestFiber_{-1, -1},
     nContacts_(0),
     nFiberContacts_(0),
     nWallContacts_(0),
@@ -119,9 +123,9 @@ Foam::scalar Foam::fiberContactManager::autoSkin
     const fiberCore::VerletList::LinearFlow flow =
         affine_ ? flow_ : fiberCore::VerletList::LinearFlow();
     scalar u2 = 0;
-    for (std::size_t k = 0; k < segments_.size() && k < all.v.size(); ++k)
+    for (std::size_t k = 0; k < own_.size() && k < all.v.size(); ++k)
     {
-        const fiberCore::Segment& s = segments_[k];
+        const fiberCore::Segment& s = own_[k];
         const fiberCore::Vector3 v0 = all.v[k] - flow.u0 - flow.G*s.x0;
         const fiberCore::Vector3 v1 =
             all.v[k] + all.w[k].cross(s.l*s.p) - flow.u0 - flow.G*s.end();
@@ -256,24 +260,32 @@ void Foam::fiberContactManager::start
     const bool rotational
 )
 {
-    if (!contact_.active() || all.nSegments() == 0)
+    // (an empty cloud never gains fibers: no neighbour list needed; in a
+    // parallel run a processor without fibers may gain some)
+    if
+    (
+        !contact_.active()
+     || returnReduce(label(all.nSegments()), sumOp<label>()) == 0
+    )
     {
-        // (an empty cloud never gains fibers: no neighbour list needed)
         return;
     }
 
     scalar aMax = 0;
     scalar lMax = 0;
     scalar lMin = GREAT;
+    scalar LMax = 0;
     for (int f = 0; f < all.nFibers(); ++f)
     {
         aMax = max(aMax, 0.5*all.material[f].d);
+        LMax = max(LMax, scalar(all.contourLength(f)));
     }
     for (const double l : all.l)
     {
         lMax = max(lMax, l);
         lMin = min(lMin, l);
     }
+    reduceBounds(aMax, lMax, lMin, LMax);
     if (lRef <= 0)
     {
         lRef = lMax;
@@ -281,10 +293,7 @@ void Foam::fiberContactManager::start
     if (LRef <= 0)
     {
         // The longest fiber at the first start (kept across restarts)
-        for (int f = 0; f < all.nFibers(); ++f)
-        {
-            LRef = max(LRef, scalar(all.contourLength(f)));
-        }
+        LRef = LMax;
     }
     contact_.setFiberLength(LRef);
     contact_.start(lRef, etaRef, friction_);
@@ -294,6 +303,17 @@ void Foam::fiberContactManager::start
         ? contact_.nExcluded() : (lMin < cutoff ? 2 : 1);
 
     box_ = periodicBox(shifts, rotational);
+    for (int d = 0; d < 3 && Pstream::parRun(); ++d)
+    {
+        // A processor without the cyclic pair still pairs halo segments
+        // across it
+        bool periodic = box_.periodic[d];
+        scalar L = box_.length[d];
+        reduce(periodic, orOp<bool>());
+        reduce(L, maxOp<scalar>());
+        box_.periodic[d] = periodic;
+        box_.length[d] = L;
+    }
     nExcluded_ = nEx;
     cutoff_ = cutoff;
     aMax_ = aMax;
@@ -384,6 +404,157 @@ void Foam::fiberContactManager::updateFamilies
 }
 
 
+void Foam::fiberContactManager::collectSegments
+(
+    const fiberCore::FiberSet& all,
+    const std::vector<label>& family,
+    const std::vector<label>& familyIndex
+)
+{
+    // A family is one fiber for the neighbour search; the key orders the
+    // pairs (and so each segment's sum of pair loads) as in serial
+    all.toSegments(own_);
+    const int nOwn = all.nSegments();
+    ownIds_.resize(nOwn);
+    ownKeys_.resize(nOwn);
+    for (int f = 0; f < all.nFibers(); ++f)
+    {
+        for (int k = all.segBegin(f); k < all.segBegin(f + 1); ++k)
+        {
+            ownKeys_[k] = {int(all.id[f]), k - all.segBegin(f)};
+            ownIds_[k] = family[k] >= 0
+              ? fiberCore::SegmentId{int(family[k]), int(familyIndex[k])}
+              : ownKeys_[k];
+        }
+    }
+    if (Pstream::parRun())
+    {
+        // Any segment within the cut-off of an own one comes; the skin on
+        // top keeps the halo's membership, and so the list, for a while
+        halo_.exchange
+        (
+            own_, ownKeys_, ownIds_, all.v, all.w,
+            cutoff_ + verlet_->skin(), box_
+        );
+    }
+    const int n = nOwn + int(halo_.segments().size());
+    const std::vector<fiberCore::SegmentId>& haloKeys = halo_.keys();
+    auto key = [&](const int q) -> const fiberCore::SegmentId&
+    {
+        return q < nOwn ? ownKeys_[q] : haloKeys[q - nOwn];
+    };
+    auto before = [&](const int p, const int q)
+    {
+        const fiberCore::SegmentId& a = key(p);
+        const fiberCore::SegmentId& b = key(q);
+        return a.fiber < b.fiber || (a.fiber == b.fiber && a.index < b.index);
+    };
+    source_.resize(n);
+    for (int q = 0; q < n; ++q)
+    {
+        source_[q] = q;
+    }
+    // (a serial FiberSet is in key order but after a split: no sort, and
+    // the loads need no copy)
+    inOrder_ = n == nOwn
+     && std::is_sorted(source_.begin(), source_.end(), before);
+    if (!inOrder_)
+    {
+        std::sort(source_.begin(), source_.end(), before);
+    }
+    segments_.resize(n);
+    ids_.resize(n);
+    v_.resize(n);
+    w_.resize(n);
+    for (int m = 0; m < n; ++m)
+    {
+        const int q = source_[m];
+        const bool own = q < nOwn;
+        const int h = q - nOwn;
+        segments_[m] = own ? own_[q] : halo_.segments()[h];
+        ids_[m] = own ? ownIds_[q] : halo_.ids()[h];
+        v_[m] = own ? all.v[q] : halo_.v()[h];
+        w_[m] = own ? all.w[q] : halo_.w()[h];
+    }
+}
+
+
+void Foam::fiberContactManager::keepOwnLoads(const fiberCore::FiberSet& all)
+{
+    const int nOwn = all.nSegments();
+    const bool implicit = loads_.hasResponse();
+    for (std::size_t m = 0; m < source_.size() && !inOrder_; ++m)
+    {
+        const int k = source_[m];
+        if (k < nOwn)
+        {
+            loads_.force[k] = mergedLoads_.force[m];
+            loads_.torque[k] = mergedLoads_.torque[m];
+            if (implicit)
+            {
+                loads_.Rvv[k] = mergedLoads_.Rvv[m];
+                loads_.Rvw[k] = mergedLoads_.Rvw[m];
+                loads_.Rwv[k] = mergedLoads_.Rwv[m];
+                loads_.Rww[k] = mergedLoads_.Rww[m];
+            }
+        }
+    }
+
+    // The largest pair in FiberSet indices (a halo partner: the own
+    // segment twice; its fiber id is kept apart for the report)
+    fiberCore::LargestContact c = contact_.largest();
+    if (c.i >= 0)
+    {
+        const int i = source_[c.i];
+        const int j = source_[c.j];
+        const fiberCore::SegmentId& ki =
+            i < nOwn ? ownKeys_[i] : halo_.keys()[i - nOwn];
+        const fiberCore::SegmentId& kj =
+            j < nOwn ? ownKeys_[j] : halo_.keys()[j - nOwn];
+        largestFiber_[0] = ki.fiber;
+        largestFiber_[1] = kj.fiber;
+        c.i = i < nOwn ? i : j;
+        c.j = j < nOwn ? j : i;
+        contact_.setLargest(c);
+    }
+}
+
+
+void Foam::fiberContactManager::countPairs
+(
+    const std::vector<fiberCore::NeighbourPair>& pairs
+)
+{
+    // Each pair once over the processors: on the one of its first segment
+    // (the smaller key)
+    const int nOwn = int(own_.size());
+    nContacts_ = 0;
+    fiberPairs_.clear();
+    for (const int k : contact_.activePairs())
+    {
+        if (source_[pairs[k].i] >= nOwn)
+        {
+            continue;
+        }
+        ++nContacts_;
+        if (source_[pairs[k].j] >= nOwn)
+        {
+            ++nCross_;
+        }
+        const int fi = ids_[pairs[k].i].fiber;
+        const int fj = ids_[pairs[k].j].fiber;
+        fiberPairs_.emplace_back(std::min(fi, fj), std::max(fi, fj));
+    }
+    ++nCrossSteps_;
+    std::sort(fiberPairs_.begin(), fiberPairs_.end());
+    nFiberContacts_ = label
+    (
+        std::unique(fiberPairs_.begin(), fiberPairs_.end())
+      - fiberPairs_.begin()
+    );
+}
+
+
 void Foam::fiberContactManager::computeLoads
 (
     const fiberCore::FiberSet& all,
@@ -392,18 +563,7 @@ void Foam::fiberContactManager::computeLoads
     const scalar dt
 )
 {
-    // A family is one fiber for the neighbour search
-    all.toSegments(segments_);
-    ids_.resize(all.nSegments());
-    for (int f = 0; f < all.nFibers(); ++f)
-    {
-        for (int k = all.segBegin(f); k < all.segBegin(f + 1); ++k)
-        {
-            ids_[k] = family[k] >= 0
-              ? fiberCore::SegmentId{int(family[k]), int(familyIndex[k])}
-              : fiberCore::SegmentId{int(all.id[f]), k - all.segBegin(f)};
-        }
-    }
+    collectSegments(all, family, familyIndex);
     bool rebuilt = false;
     try
     {
@@ -411,7 +571,7 @@ void Foam::fiberContactManager::computeLoads
         {
             // Any affine map keeps the test exact (VerletList.H); the fit
             // only makes it a good predictor of the motion
-            flow_ = fiberCore::VerletList::fitLinearFlow(segments_, all.v, box_);
+            flow_ = fiberCore::VerletList::fitLinearFlow(segments_, v_, box_);
             verlet_->advance(lastDt_);
             verlet_->setLinearFlow(flow_);
         }
@@ -433,39 +593,53 @@ void Foam::fiberContactManager::computeLoads
     }
     ++nSteps_;
 
-    loads_.reset(all.nSegments());
+    // Parallel: the pairs with an own segment (a pair of two halo
+    // segments is another processor's)
+    const int nOwn = all.nSegments();
+    const std::vector<fiberCore::NeighbourPair>* pairs = &verlet_->pairs();
+    if (Pstream::parRun())
+    {
+        ownPairs_.clear();
+        for (const fiberCore::NeighbourPair& p : *pairs)
+        {
+            if (source_[p.i] < nOwn || source_[p.j] < nOwn)
+            {
+                ownPairs_.push_back(p);
+            }
+        }
+        pairs = &ownPairs_;
+    }
+
+    // (in key order already: the pair loads straight into loads_)
+    fiberCore::SegmentLoads& pairLoads = inOrder_ ? loads_ : mergedLoads_;
+    loads_.reset(nOwn);
+    pairLoads.reset(segments_.size());
     contact_.setStep(dt);
     const bool implicit = contact_.parameters().implicit;
     if (implicit)
     {
-        loads_.resetResponse(all.nSegments());
+        loads_.resetResponse(nOwn);
+        pairLoads.resetResponse(segments_.size());
     }
     // (the last step's rates: friction, and the implicit response's
     // reference and approach)
     static const std::vector<fiberCore::Vector3> atRest;
     const bool moving = friction_.active() || implicit;
-    const std::vector<fiberCore::Vector3>& v = moving ? all.v : atRest;
-    const std::vector<fiberCore::Vector3>& w = moving ? all.w : atRest;
-    nContacts_ = contact_.addLoads(segments_, v, w, verlet_->pairs(), loads_);
-    nWallContacts_ = wall_.active()
-        ? wall_.contactLoads(segments_, v, w, contact_.parameters(), loads_)
-        : 0;
-
-    // Fiber pairs (a family counts as its pre-split fiber)
-    fiberPairs_.clear();
-    const std::vector<fiberCore::NeighbourPair>& pairs = verlet_->pairs();
-    for (const int k : contact_.activePairs())
-    {
-        const int fi = ids_[pairs[k].i].fiber;
-        const int fj = ids_[pairs[k].j].fiber;
-        fiberPairs_.emplace_back(std::min(fi, fj), std::max(fi, fj));
-    }
-    std::sort(fiberPairs_.begin(), fiberPairs_.end());
-    nFiberContacts_ = label
+    contact_.addLoads
     (
-        std::unique(fiberPairs_.begin(), fiberPairs_.end())
-      - fiberPairs_.begin()
+        segments_, moving ? v_ : atRest, moving ? w_ : atRest, *pairs,
+        pairLoads
     );
+    keepOwnLoads(all);
+    countPairs(*pairs);
+    // The wall loads follow the pair loads on each segment, as before
+    nWallContacts_ = wall_.active()
+        ? wall_.contactLoads
+          (
+              own_, moving ? all.v : atRest, moving ? all.w : atRest,
+              contact_.parameters(), loads_
+          )
+        : 0;
 }
 
 
@@ -538,17 +712,49 @@ void Foam::fiberContactManager::reportLargest
         << ": largest pair load so far " << c.fN << " N (" << c.fN/par.ev.Aev
         << " Aev, " << c.fN/max(VSMALL, contact_.etaUsed()*contact_.shearRateRef()*sqr(L))
         << " eta shearRateRef L^2), overlap " << delta << " m ("
-        << delta/a << " a), fibers " << label(all.id[fi]) << " and "
-        << label(all.id[fj]) << endl;
+        << delta/a << " a), fibers " << largestFiber_[0] << " and "
+        << largestFiber_[1] << endl;
 }
 
 
 void Foam::fiberContactManager::requestRebuild()
 {
-    if (verlet_)
+    if (!verlet_)
     {
-        verlet_->requestRebuild();
+        return;
     }
+    verlet_->requestRebuild();
+    if (Pstream::parRun() && nCrossSteps_ > 0)
+    {
+        // (every processor writes at the same steps: collective)
+        label nCross = returnReduce(nCross_, sumOp<label>());
+        label nSent = returnReduce(halo_.nSent(), sumOp<label>());
+        const label nBuilds = returnReduce(label(verlet_->nBuilds()), maxOp<label>());
+        Info<< "fiberCloud " << cloudName_ << ": contacts across"
+            << " processors: " << nCross << " pair-steps in the last "
+            << nCrossSteps_ << " steps; halo " << scalar(nSent)/nCrossSteps_
+            << " segments sent per step (" << fiberHalo::recordBytes()
+            << " B each), neighbour-list builds so far " << nBuilds << endl;
+        nCross_ = 0;
+        nCrossSteps_ = 0;
+        halo_.resetCounts();
+    }
+}
+
+
+void Foam::fiberContactManager::reduceBounds
+(
+    scalar& aMax,
+    scalar& lMax,
+    scalar& lMin,
+    scalar& LMax
+) const
+{
+    // Every processor's neighbour search and contact law the serial one's
+    reduce(aMax, maxOp<scalar>());
+    reduce(lMax, maxOp<scalar>());
+    reduce(lMin, minOp<scalar>());
+    reduce(LMax, maxOp<scalar>());
 }
 
 

@@ -50,6 +50,7 @@ SourceFiles
 #define fiberContactManager_H
 
 #include "periodicShifts.H"
+#include "fiberHalo.H"
 #include "neighbour/VerletList.H"
 #include "chain/SegmentLoads.H"
 #include "state/FiberSet.H"
@@ -85,9 +86,41 @@ class fiberContactManager
         //- Loads of the last step
         fiberCore::SegmentLoads loads_;
 
-        //- Workspace: the segments and their neighbour-search ids
+        //- Workspace: the segments the neighbour search sees (own and
+        //  halo, in the order of their global keys (fiber id, segment
+        //  index)), their neighbour-search ids and rates
         std::vector<fiberCore::Segment> segments_;
         std::vector<fiberCore::SegmentId> ids_;
+        std::vector<fiberCore::Vector3> v_;
+        std::vector<fiberCore::Vector3> w_;
+
+        //- Per entry of segments_: the FiberSet index of an own segment,
+        //  or nOwn + the index of a halo segment
+        std::vector<int> source_;
+
+        //- Workspace: the own segments in FiberSet order, their global
+        //  keys and neighbour-search ids
+        std::vector<fiberCore::Segment> own_;
+        std::vector<fiberCore::SegmentId> ownKeys_;
+        std::vector<fiberCore::SegmentId> ownIds_;
+
+        //- segments_ is the FiberSet's order (no halo, keys ascending)
+        bool inOrder_;
+
+        //- Parallel: the halo (docs/parallel.md, stage 3), the pairs with
+        //  an own segment, the loads in the order of segments_
+        fiberHalo halo_;
+        std::vector<fiberCore::NeighbourPair> ownPairs_;
+        fiberCore::SegmentLoads mergedLoads_;
+
+        //- Parallel: active pairs with segments of two processors (counted
+        //  on the processor of the smaller key) summed over the steps
+        //  since the last report, and those steps
+        label nCross_;
+        label nCrossSteps_;
+
+        //- The global fiber ids of the last step's largest pair
+        label largestFiber_[2];
 
         //- Segment pairs inside the cut-off, the fiber pairs they join, and
         //  wall contacts of the last step
@@ -149,6 +182,31 @@ class fiberContactManager
 
         //- Test hook: write the segments and the pairs inside the cut-off
         void dumpNeighbours(const bool rebuilt) const;
+
+        //- The segments the neighbour search sees: the own ones and, in a
+        //  parallel run, the halo, sorted by global key
+        void collectSegments
+        (
+            const fiberCore::FiberSet& fibers,
+            const std::vector<label>& family,
+            const std::vector<label>& familyIndex
+        );
+
+        //- The pair loads of segments_ into loads_ (FiberSet order), the
+        //  largest pair's indices into the FiberSet's
+        void keepOwnLoads(const fiberCore::FiberSet& fibers);
+
+        //- The counts of the last step's active pairs
+        void countPairs(const std::vector<fiberCore::NeighbourPair>& pairs);
+
+        //- Parallel: the start's bounds over all processors
+        void reduceBounds
+        (
+            scalar& aMax,
+            scalar& lMax,
+            scalar& lMin,
+            scalar& LMax
+        ) const;
 
 
 public:
@@ -240,7 +298,8 @@ public:
             const scalar time
         );
 
-        //- Rebuild the neighbour list on the next step
+        //- Rebuild the neighbour list on the next step (a parallel run
+        //  logs the pairs across processors since the last call)
         void requestRebuild();
 
         //- Segment pairs inside the contact cut-off (last step)

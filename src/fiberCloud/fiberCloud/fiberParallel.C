@@ -6,6 +6,8 @@
 #include "fiberParallel.H"
 #include "globalIndex.H"
 #include "processorPolyPatch.H"
+#include "processorCyclicPolyPatch.H"
+#include "wallPolyPatch.H"
 #include "HashSet.H"
 #include "Map.H"
 #include "frozen.H"
@@ -167,6 +169,89 @@ namespace
 }
 
 
+namespace
+{
+    using namespace Foam;
+
+    //- The sub-model name of an entry of the cloud's properties
+    word modelOf(const dictionary& properties, const word& entry)
+    {
+        return properties.isDict(entry)
+          ? properties.subDict(entry).getOrDefault<word>("model", "none")
+          : word("none");
+    }
+
+    //- Contacts across processors (stage 3, fiberHalo.H): stop what is
+    //  not built
+    void checkContacts
+    (
+        const Cloud<fiberSegment>& cloud,
+        const dictionary& properties
+    )
+    {
+        const word& name = cloud.name();
+        const polyMesh& mesh = cloud.pMesh();
+        const word breakage(modelOf(properties, "breakage"));
+        const word wall(modelOf(properties, "wall"));
+        string why;
+        if (breakage != "none")
+        {
+            why = "breakage " + breakage + " (keyword breakage) with"
+                " contacts does not run in parallel yet: the split families'"
+                " end test needs all pieces of a family on one processor";
+        }
+        else if (wall == "wallPatches")
+        {
+            why = "wall contacts with wallPatches (keyword wall) do not run"
+                " in parallel yet: a segment near a wall face of another"
+                " processor would not see it (use wallPlanes for flat walls)";
+        }
+        bool cyclicCut = false;
+        bool wallSplit = false;
+        word wallName;
+        for (const polyPatch& pp : mesh.boundaryMesh())
+        {
+            cyclicCut = cyclicCut || isA<processorCyclicPolyPatch>(pp);
+        }
+        reduce(cyclicCut, orOp<bool>());
+        for (const polyPatch& pp : mesh.boundaryMesh())
+        {
+            // (the same patches, in the same order, on every processor)
+            const label nHolding =
+                returnReduce(label(pp.size() > 0), sumOp<label>());
+            if (isA<wallPolyPatch>(pp) && nHolding > 1 && !wallSplit)
+            {
+                wallSplit = true;
+                wallName = pp.name();
+            }
+        }
+        if (why.empty() && cyclicCut)
+        {
+            why = "a cyclic patch pair is cut by the decomposition"
+                " (processorCyclic): the contacts across it are not searched"
+                " in parallel; decompose such that each cyclic pair lies"
+                " within one processor";
+        }
+        if (why.empty() && wall == "wallPlanes" && wallSplit)
+        {
+            why = "wall patch " + wallName + " has faces on more than one"
+                " processor: wallPlanes would place its planes from each"
+                " processor's faces only (another point of the plane in"
+                " round-off, or no plane on a processor without faces);"
+                " decompose such that each wall patch lies on one processor,"
+                " or make one patch per flat wall";
+        }
+        if (!why.empty())
+        {
+            FatalIOErrorInFunction(properties)
+                << "Cloud " << name << ": " << why.c_str() << nl
+                << "Run the case serially, or decompose it otherwise"
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
 Foam::label Foam::fiberParallel::start
@@ -185,14 +270,7 @@ Foam::label Foam::fiberParallel::start
     const word& name = cloud.name();
     if (contacts)
     {
-        FatalIOErrorInFunction(properties)
-            << "Cloud " << name << ": contacts (keyword contact) do not run"
-            << " in parallel yet: the neighbour search needs the segments of"
-            << " the neighbour processors within cut-off plus skin (halo"
-            << " segments, docs/parallel.md), which are not exchanged in"
-            << " this build." << nl
-            << "Run the case serially, or without contact"
-            << exit(FatalIOError);
+        checkContacts(cloud, properties);
     }
     if (properties.found("crossings"))
     {
@@ -360,6 +438,7 @@ void Foam::fiberParallel::reduceCounts(fiberProgressLog::counts& c)
     reduce(c.nFibers, sumOp<label>());
     reduce(c.nSegments, sumOp<label>());
     reduce(c.nContacts, sumOp<label>());
+    reduce(c.nFiberContacts, sumOp<label>());
     reduce(c.nWallContacts, sumOp<label>());
     reduce(c.nListBuilds, maxOp<label>());
     reduce(c.nBroken, sumOp<label>());

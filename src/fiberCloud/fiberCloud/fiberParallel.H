@@ -18,9 +18,11 @@ Description
         would enter the neighbour's cells: checkProcessorFace);
       - a flow sample of a fiber outside its processor's flow mesh
         (stepFiber: beyond a processor face, or outside the domain);
-      - contacts (the neighbour search needs halo segments of the
-        neighbour processors) and crossing planes (the records need the
-        fibers' centres on one processor): at the start.
+      - crossing planes (the records need the fibers' centres on one
+        processor), and with contacts (halo segments, fiberHalo.H):
+        breakage, wallPatches, a wall patch on more than one processor
+        with wallPlanes, a cyclic pair cut by the decomposition: at the
+        start.
     Everything else is made global here: the progress counts (sums and
     maxima over processors), the fiber ids of breakage (globalIndex
     offsets, so ids stay unique), the records written by the master

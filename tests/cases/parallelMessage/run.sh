@@ -1,7 +1,9 @@
 #!/bin/bash
-# fiberFoam -parallel (mpirun, 2 ranks) with contacts stops at the start with
-# an explicit message (contacts across processors need halo segments, not
-# built yet: docs/parallel.md), exit status non-zero, before the time loop.
+# fiberFoam -parallel (mpirun, 2 ranks) with contacts and wallPlanes on a wall
+# patch cut by the decomposition stops at the start with an explicit message
+# (each processor would place the planes from its own faces: docs/parallel.md,
+# stage 3; contacts across processors run: tests/cases/parallelContact), exit
+# status non-zero, before the time loop.
 # (Fibers across processors: tests/cases/parallelStraddle runs them on a 3-D
 # mesh; on a 2-D mesh they stop: tests/cases/parallelJefferyOrbit.)
 # A rotational cyclic pair (a 90 degree sector) runs (the chains are unwrapped
@@ -27,12 +29,14 @@ runStep decomposePar
 foamDictionary -entry contact -set \
     "{ model excludedVolume; excludedVolumeCoeffs { nu 1; shearRateRef 1; } }" \
     constant/fiberCloudProperties >/dev/null || fail "could not set the contact model"
+foamDictionary -entry wall -set "{ model wallPlanes; }" \
+    constant/fiberCloudProperties >/dev/null || fail "could not set the wall model"
 if mpirun --oversubscribe -np 2 fiberFoam -parallel >log.fiberFoam 2>&1
 then
-    fail "fiberFoam -parallel ran with contacts"
+    fail "fiberFoam -parallel ran with contacts and a wall patch cut by the decomposition"
 fi
-grep -q "contacts (keyword contact) do not run in parallel yet" log.fiberFoam \
-    || { cat log.fiberFoam 1>&2; fail "no explicit message for contacts in parallel"; }
+grep -q "wall patch walls has faces on more than one processor" log.fiberFoam \
+    || { cat log.fiberFoam 1>&2; fail "no explicit message for a wall patch across processors"; }
 grep -q "Starting time loop" log.fiberFoam && fail "fiberFoam -parallel started the time loop"
 
 freshCase "$FIBERFOAM_DIR/tutorials/fibersInBox"

@@ -147,6 +147,13 @@ public:
             return largest_;
         }
 
+        //- Set largest() (the contact manager: its indices into the
+        //  FiberSet, from those of the neighbour search's segment order)
+        void setLargest(const fiberCore::LargestContact& c) const
+        {
+            largest_ = c;
+        }
+
         //- The 2-D planar mode (after start): contact normals in the plane
         //  (docs/model.md "2-D planar mode")
         void setPlanar(const fiberCore::PlanarMode& planar)
