@@ -431,10 +431,11 @@ void Foam::fiberContactManager::collectSegments
     {
         // Any segment within the cut-off of an own one comes; the skin on
         // top keeps the halo's membership, and so the list, for a while
+        // (one range and grid for all processors: the start's skin)
         halo_.exchange
         (
             own_, ownKeys_, ownIds_, all.v, all.w,
-            cutoff_ + verlet_->skin(), box_
+            cutoff_ + contact_.skin(aMax_), lMax_, box_
         );
     }
     const int n = nOwn + int(halo_.segments().size());
