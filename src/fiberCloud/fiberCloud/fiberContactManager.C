@@ -30,6 +30,7 @@ Foam::fiberContactManager::fiberContactManager
     friction_(friction),
     wall_(wall),
     inOrder_(true),
+    noHalo_(false),
     nCross_(0),
     nCrossSteps_(0),
     largestFiber_{-1, -1},
@@ -196,6 +197,15 @@ void Foam::fiberContactManager::readTestHooks()
         Info<< "fiberCloud " << cloudName_ << ": the neighbour list is"
             << " reused while the segments' motion relative to the fitted"
             << " linear flow allows (docs/core-contact.md section 10)" << endl;
+    }
+    const char* noHalo = std::getenv("FIBERFOAM_NO_HALO");
+    if (noHalo && std::string(noHalo) == "1" && Pstream::parRun())
+    {
+        noHalo_ = true;
+        WarningInFunction
+            << "Cloud " << cloudName_ << ": test hook FIBERFOAM_NO_HALO=1:"
+            << " no halo segments; contacts across processors WILL be"
+            << " missed" << endl;
     }
     const char* freeze = std::getenv("FIBERFOAM_NEIGHBOUR_FREEZE");
     if (freeze && std::string(freeze) == "1")
@@ -427,7 +437,7 @@ void Foam::fiberContactManager::collectSegments
               : ownKeys_[k];
         }
     }
-    if (Pstream::parRun())
+    if (Pstream::parRun() && !noHalo_)
     {
         // Any segment within the cut-off of an own one comes; the skin on
         // top keeps the halo's membership, and so the list, for a while

@@ -39,7 +39,10 @@ Description
     (tests/cases/neighbourCheck); FIBERFOAM_NEIGHBOUR_FREEZE=1 never
     rebuilds after the first build (a stale list, for the negative check);
     FIBERFOAM_NEIGHBOUR_NOUNWRAP=1 rebuilds on every wrap, as before wraps
-    were taken out (benchmarks/cases/denseShear measures the difference).
+    were taken out (benchmarks/cases/denseShear measures the difference);
+    FIBERFOAM_NO_HALO=1 runs a parallel run without halo segments (the
+    pairs across processors missed: tests/cases/parallelContact's
+    negative check).
 
 SourceFiles
     fiberContactManager.C
@@ -106,6 +109,10 @@ class fiberContactManager
 
         //- segments_ is the FiberSet's order (no halo, keys ascending)
         bool inOrder_;
+
+        //- Test hook FIBERFOAM_NO_HALO=1: a parallel run without halo (the
+        //  pairs across processors missed, to show that the test sees it)
+        bool noHalo_;
 
         //- Parallel: the halo (docs/parallel.md, stage 3), the pairs with
         //  an own segment, the loads in the order of segments_

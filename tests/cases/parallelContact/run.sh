@@ -14,7 +14,8 @@
 # equal, and so are all later steps: docs/parallel.md). The log must show
 # contacts across the processors (the pair-steps of pairs with segments on
 # two processors), a fiber across processors (stage 2) and wall contacts,
-# and the same counts of contacts as the serial log. A restart of the
+# and the same counts of contacts as the serial log. Without the halo (test
+# hook FIBERFOAM_NO_HALO=1) the cloud differs from serial. A restart of the
 # parallel run from 0.5 s gives the serial cloud at 0.75 and 1 s.
 . "$(dirname "$0")/../caseFunctions.sh" "$1"
 
@@ -64,6 +65,24 @@ counts "$log" >counts.par
 diff counts.serial counts.par || fail "the contact counts differ from serial"
 "$PYTHON" "$compare" --abs coordinates=1e-14 --abs startHinge=1e-15 \
     serial par 0.25 0.5 0.75 1 || fail "parallel cloud differs from serial"
+
+# Negative check: without the halo (test hook) the pairs across the cut are
+# missed, and the cloud at 0.25 s must differ from serial
+cp -r par nohalo
+(
+    cd nohalo || exit 1
+    rm -rf processor*/0.* processor*/1 0.* 1
+    foamDictionary -entry endTime -set 0.25 system/controlDict >/dev/null || exit 1
+    FIBERFOAM_NO_HALO=1 par fiberFoam fiberFoam || { tail -30 log.fiberFoam 1>&2; exit 1; }
+    grep -q "FIBERFOAM_NO_HALO=1" log.fiberFoam || exit 1
+    runStep reconstructPar
+) || fail "the run without halo"
+if "$PYTHON" "$compare" --abs coordinates=1e-14 --abs startHinge=1e-15 \
+    serial nohalo 0.25 >log.nohalo 2>&1
+then
+    fail "the run without halo equals serial: the test cannot see a missing halo"
+fi
+echo "without halo: $(tail -1 log.nohalo)"
 
 # Restart of the parallel run from 0.5 s
 cp -r par restart
