@@ -6,6 +6,7 @@
 #include "fiberContactManager.H"
 #include <algorithm>
 #include "contactModel.H"
+#include "fiberParallel.H"
 #include "frictionModel.H"
 #include "wallModel.H"
 #include "neighbour/SplitFamily.H"
@@ -81,8 +82,11 @@ fiberCore::PeriodicBox Foam::fiberContactManager::periodicBox
         const direction k = findMax(cmptMag(s));
         if (mag(s) - mag(s[k]) <= 1e-9*mag(s))
         {
+            // parallel hook (fiberParallel.H): the period from the
+            // patches' points, the same on every processor and in serial
+            const scalar span = fiberParallel::periodicSpan(k);
             box.periodic[k] = true;
-            box.length[k] = mag(s);
+            box.length[k] = span > 0 ? span : mag(s);
         }
     }
     for (const periodicTransform& T : shifts)
@@ -258,6 +262,40 @@ void Foam::fiberContactManager::dumpNeighbours(const bool rebuilt) const
 }
 
 
+void Foam::fiberContactManager::logStart
+(
+    const label nEx,
+    const scalar lRef,
+    const scalar etaRef
+) const
+{
+    const fiberCore::ContactParameters& par = contact_.parameters();
+    const scalar cutoff = cutoff_;
+    const scalar aMax = aMax_;
+    const scalar lMax = lMax_;
+    Info<< "fiberCloud " << cloudName_ << ": contact Aev " << par.ev.Aev
+        << " N, Bev " << par.ev.Bev << ", cutoff " << par.ev.hCut
+        << " (axis distance " << cutoff << " m), skin ";
+    if (contact_.skinAuto())
+    {
+        Info<< "auto (the cost rule, beta " << contact_.skinCostRatio()
+            << ", within " << 0.1*aMax << " .. "
+            << min(2*cutoff, scalar(fiberCore::VerletList::largestSkin(cutoff, lMax, box_)))
+            << " m)";
+    }
+    else
+    {
+        Info<< contact_.skin(aMax) << " m";
+    }
+    Info<< ", nExcluded " << nEx << ", lRef "
+        << lRef << " m, eta "
+        << (contact_.etaGiven() > 0 ? contact_.etaGiven() : etaRef)
+        << " Pa s; overlap at 10 Aev: "
+        << par.ev.overlapUnderLoad(10*par.ev.Aev, aMax) << " m" << nl
+        << endl;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::fiberContactManager::start
@@ -312,6 +350,12 @@ void Foam::fiberContactManager::start
     const label nEx = contact_.nExcluded() > 0
         ? contact_.nExcluded() : (lMin < cutoff ? 2 : 1);
 
+    // parallel hook (fiberParallel.H): the walls each processor lacks
+    // lie beyond the reach of its segments
+    if (wall_.active())
+    {
+        fiberParallel::checkWallReach(cloudName_, LRef + cutoff);
+    }
     box_ = periodicBox(shifts, rotational);
     for (int d = 0; d < 3 && Pstream::parRun(); ++d)
     {
@@ -340,26 +384,7 @@ void Foam::fiberContactManager::start
         FatalErrorInFunction
             << "Cloud " << cloudName_ << ": " << e.what() << exit(FatalError);
     }
-    Info<< "fiberCloud " << cloudName_ << ": contact Aev " << par.ev.Aev
-        << " N, Bev " << par.ev.Bev << ", cutoff " << par.ev.hCut
-        << " (axis distance " << cutoff << " m), skin ";
-    if (contact_.skinAuto())
-    {
-        Info<< "auto (the cost rule, beta " << contact_.skinCostRatio()
-            << ", within " << 0.1*aMax << " .. "
-            << min(2*cutoff, scalar(fiberCore::VerletList::largestSkin(cutoff, lMax, box_)))
-            << " m)";
-    }
-    else
-    {
-        Info<< contact_.skin(aMax) << " m";
-    }
-    Info<< ", nExcluded " << nEx << ", lRef "
-        << lRef << " m, eta "
-        << (contact_.etaGiven() > 0 ? contact_.etaGiven() : etaRef)
-        << " Pa s; overlap at 10 Aev: "
-        << par.ev.overlapUnderLoad(10*par.ev.Aev, aMax) << " m" << nl
-        << endl;
+    logStart(nEx, lRef, etaRef);
     readTestHooks();
 }
 

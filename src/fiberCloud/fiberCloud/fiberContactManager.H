@@ -184,6 +184,14 @@ class fiberContactManager
         scalar autoSkin(const fiberCore::FiberSet& fibers, const scalar dt)
             const;
 
+        //- Log the contact law and the neighbour list of the start
+        void logStart
+        (
+            const label nEx,
+            const scalar lRef,
+            const scalar etaRef
+        ) const;
+
         //- Read the test hooks' environment variables
         void readTestHooks();
 

@@ -8,6 +8,7 @@
 #include "processorPolyPatch.H"
 #include "processorCyclicPolyPatch.H"
 #include "wallPolyPatch.H"
+#include "cyclicPolyPatch.H"
 #include "HashSet.H"
 #include "Map.H"
 #include "frozen.H"
@@ -173,6 +174,93 @@ namespace
 {
     using namespace Foam;
 
+    //- Per wall patch: its name, its box over all processors and whether
+    //  this processor holds faces of it; this processor's mesh box
+    //  (checkWallReach, after the contact law's cut-off is known)
+    struct wallReach
+    {
+        DynamicList<word> names;
+        DynamicList<boundBox> boxes;
+        DynamicList<bool> here;
+        boundBox mesh;
+    };
+
+    //- Per axis: the span of the translational cyclic patches' points
+    //  (-1: none), the same in serial and in any decomposition
+    FixedList<scalar, 3>& periodicSpans()
+    {
+        static FixedList<scalar, 3> spans(-1);
+        return spans;
+    }
+
+    void recordPeriodicSpans(const polyMesh& mesh)
+    {
+        // The extreme coordinates of the points are exact (no sums), so
+        // every processor and the serial run find the same period
+        FixedList<scalar, 3> lo(GREAT);
+        FixedList<scalar, 3> hi(-GREAT);
+        for (const polyPatch& pp : mesh.boundaryMesh())
+        {
+            const auto* cpp = isA<cyclicPolyPatch>(pp);
+            if
+            (
+                !cpp || isA<processorPolyPatch>(pp) || !cpp->parallel()
+             || !cpp->separated() || cpp->separation().empty()
+            )
+            {
+                continue;
+            }
+            const vector& t = cpp->separation()[0];
+            const direction k = findMax(cmptMag(t));
+            if (mag(t) - mag(t[k]) > 1e-9*mag(t))
+            {
+                continue;
+            }
+            for (const point& x : pp.localPoints())
+            {
+                lo[k] = min(lo[k], x[k]);
+                hi[k] = max(hi[k], x[k]);
+            }
+        }
+        for (direction k = 0; k < 3; ++k)
+        {
+            reduce(lo[k], minOp<scalar>());
+            reduce(hi[k], maxOp<scalar>());
+            periodicSpans()[k] = hi[k] > lo[k] ? hi[k] - lo[k] : -1;
+        }
+    }
+
+    wallReach& wallReachData()
+    {
+        static wallReach data;
+        return data;
+    }
+
+    //- Record the wall patches for checkWallReach
+    void recordWalls(const polyMesh& mesh)
+    {
+        wallReach& r = wallReachData();
+        r = wallReach();
+        r.mesh = boundBox(mesh.points(), false);
+        for (const polyPatch& pp : mesh.boundaryMesh())
+        {
+            if (!isA<wallPolyPatch>(pp))
+            {
+                continue;
+            }
+            boundBox b(boundBox::invertedBox);
+            if (pp.size())
+            {
+                b = boundBox(pp.localPoints(), false);
+            }
+            reduce(b.min(), minOp<point>());
+            reduce(b.max(), maxOp<point>());
+            r.names.append(pp.name());
+            r.boxes.append(b);
+            r.here.append(pp.size() > 0);
+        }
+    }
+
     //- The sub-model name of an entry of the cloud's properties
     word modelOf(const dictionary& properties, const word& entry)
     {
@@ -232,6 +320,10 @@ namespace
                 " in parallel; decompose such that each cyclic pair lies"
                 " within one processor";
         }
+        if (wall == "wallPlanes")
+        {
+            recordWalls(mesh);
+        }
         if (why.empty() && wall == "wallPlanes" && wallSplit)
         {
             why = "wall patch " + wallName + " has faces on more than one"
@@ -263,6 +355,11 @@ Foam::label Foam::fiberParallel::start
     const bool across
 )
 {
+    if (contacts)
+    {
+        // (serial too: the serial and parallel neighbour search's period)
+        recordPeriodicSpans(cloud.pMesh());
+    }
     if (!Pstream::parRun())
     {
         return nextFiberId;
@@ -426,6 +523,61 @@ fiberCore::SolveStatus Foam::fiberParallel::stepFiber
         << " from the processor boundaries, or run serially"
         << exit(FatalError);
     return st;
+}
+
+
+Foam::scalar Foam::fiberParallel::periodicSpan(const direction k)
+{
+    return periodicSpans()[k];
+}
+
+
+void Foam::fiberParallel::checkWallReach
+(
+    const word& cloudName,
+    const scalar reach
+)
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    // A processor without faces of a wall patch has no plane of it: its
+    // own segments (proxies up to a fiber length from its cells) must
+    // stay out of the wall's reach
+    const wallReach& r = wallReachData();
+    label bad = -1;
+    forAll(r.names, i)
+    {
+        scalar gap2 = 0;
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            const scalar g = max
+            (
+                r.boxes[i].min()[d] - r.mesh.max()[d],
+                r.mesh.min()[d] - r.boxes[i].max()[d]
+            );
+            gap2 += sqr(max(g, scalar(0)));
+        }
+        if (!r.here[i] && r.boxes[i].valid() && gap2 <= sqr(reach))
+        {
+            bad = i;
+            break;
+        }
+    }
+    if (returnReduce(bad, maxOp<label>()) >= 0)
+    {
+        FatalErrorInFunction
+            << "Cloud " << cloudName << ": wallPlanes with contacts in"
+            << " parallel: processor " << Pstream::myProcNo()
+            << (bad >= 0 ? " holds no face of wall patch " + r.names[bad] : " or another processor lacks a wall patch")
+            << " but its segments may come within the longest fiber plus"
+            << " the contact cut-off (" << reach << " m) of it: it would"
+            << " not see that wall." << nl
+            << "Decompose such that each processor holds faces of every wall"
+            << " within that distance of its cells, or run serially"
+            << exit(FatalError);
+    }
 }
 
 

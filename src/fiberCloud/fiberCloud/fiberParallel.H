@@ -107,6 +107,19 @@ fiberCore::SolveStatus stepFiber
 //- The progress counts over all processors
 void reduceCounts(fiberProgressLog::counts& c);
 
+//- Contacts with wallPlanes in a parallel run: stop if a processor without
+//  faces of a wall patch has cells within reach (the longest fiber plus
+//  the contact cut-off) of that patch (its planes are built from its own
+//  faces only); the patches were recorded at start
+void checkWallReach(const word& cloudName, const scalar reach);
+
+//- With contacts: the period along axis k from the extreme coordinates of
+//  the translational cyclic patches' points (-1: none), recorded at start
+//  (serial too): the same number in serial and in any decomposition,
+//  where a cyclic's separation vector (from face centres) may differ in
+//  the last digits between the processors' parts of the patch
+scalar periodicSpan(const direction k);
+
 //- The fibers of all processors on the master, in id order (the
 //  records it writes); serial: the local set
 const fiberCore::FiberSet& gathered(const fiberCore::FiberSet& local);

@@ -1,17 +1,13 @@
 #!/bin/bash
 # Contacts across the processor cut (docs/parallel.md, stage 3), 2 ranks
-# against serial (setup.py: 3-D simple shear, 48 fibers of 8 segments at
-# 5 %, excludedVolume implicit with coulomb friction, wallPlanes walls, x
-# and z cyclic, cut at y = 0): the reconstructed cloud at every write
+# against serial (setup.py: 3-D simple shear, 64 fibers of 8 segments at
+# 4.5 %, excludedVolume implicit with coulomb friction, wallPlanes walls, z
+# cyclic, outlets at the x ends, cut at y = 0): the reconstructed cloud at
+# every write
 # equals serial value by value (compare.py: exact); coordinates, the
 # barycentric coordinates of the same point, within 1e-14 (a cell next to
 # the cut sums its centre over its faces in another order in the decomposed
-# mesh: tests/cases/parallelStraddle); startHinge within 1e-15 m (about one
-# unit in the last place of the box length 4 m): the written start hinge
-# of a fiber wrapped through the x cyclic differs from serial by up to
-# 2.8e-17 m in parallel with or without contacts (the cyclic translation
-# of the decomposed mesh; the state, direction, rates and history, is
-# equal, and so are all later steps: docs/parallel.md). The log must show
+# mesh: tests/cases/parallelStraddle). The log must show
 # contacts across the processors (the pair-steps of pairs with segments on
 # two processors), a fiber across processors (stage 2) and wall contacts,
 # and the same counts of contacts as the serial log. Without the halo (test
@@ -63,7 +59,7 @@ counts serial/log.fiberFoam >counts.serial
 counts "$log" >counts.par
 [ "$(wc -l <counts.serial)" -eq 4 ] || fail "no contact counts in the serial log"
 diff counts.serial counts.par || fail "the contact counts differ from serial"
-"$PYTHON" "$compare" --abs coordinates=1e-14 --abs startHinge=1e-15 \
+"$PYTHON" "$compare" --abs coordinates=1e-14 \
     serial par 0.25 0.5 0.75 1 || fail "parallel cloud differs from serial"
 
 # Negative check: without the halo (test hook) the pairs across the cut are
@@ -77,7 +73,7 @@ cp -r par nohalo
     grep -q "FIBERFOAM_NO_HALO=1" log.fiberFoam || exit 1
     runStep reconstructPar
 ) || fail "the run without halo"
-if "$PYTHON" "$compare" --abs coordinates=1e-14 --abs startHinge=1e-15 \
+if "$PYTHON" "$compare" --abs coordinates=1e-14 \
     serial nohalo 0.25 >log.nohalo 2>&1
 then
     fail "the run without halo equals serial: the test cannot see a missing halo"
@@ -94,7 +90,7 @@ cp -r par restart
     grep -q "restart state from" log.fiberFoam || fail "the restart read no state"
     runStep reconstructPar -time 0.75:1
 ) || fail "parallel restart"
-"$PYTHON" "$compare" --abs coordinates=1e-14 --abs startHinge=1e-15 \
+"$PYTHON" "$compare" --abs coordinates=1e-14 \
     serial restart 0.75 1 \
     || fail "parallel restart differs from serial"
 echo "parallelContact: passed"
