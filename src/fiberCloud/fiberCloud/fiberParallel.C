@@ -570,7 +570,8 @@ void Foam::fiberParallel::checkWallReach
         FatalErrorInFunction
             << "Cloud " << cloudName << ": wallPlanes with contacts in"
             << " parallel: processor " << Pstream::myProcNo()
-            << (bad >= 0 ? " holds no face of wall patch " + r.names[bad] : " or another processor lacks a wall patch")
+            << (bad >= 0 ? " holds no face of wall patch " : " or another")
+            << (bad >= 0 ? r.names[bad] : word("processor lacks a wall patch"))
             << " but its segments may come within the longest fiber plus"
             << " the contact cut-off (" << reach << " m) of it: it would"
             << " not see that wall." << nl

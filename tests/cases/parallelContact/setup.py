@@ -23,17 +23,23 @@ through a cyclic is written with a start hinge that differs from serial
 in the last digit (docs/parallel.md), and the next gather reads it. excludedVolume (implicit) with
 coulomb mu 0.3, beadChain, AB2, implicit bending; dt 0.01, 100 steps,
 writes every 25.
-    setup.py <case> <fiberCases dir>"""
+    setup.py <case> <fiberCases dir> [near]
+With near the box is [-1, 1] in y (the wall fiber at y = 0.94, 40 fibers):
+each processor lies within a fiber length plus the cut-off of the other's
+wall, which it has no plane of, and the parallel run must stop
+(tests/cases/parallelMessage)."""
 import sys
 
 import numpy as np
 
 case, lib = sys.argv[1:3]
+near = sys.argv[3:4] == ["near"]
 sys.path.insert(0, lib)
 from fiberCases import makeCase, straight
 
-L, D, NSEG, N = 1.0, 0.08, 8, 64
-lo, hi = np.array([0.0, -1.5, 0.0]), np.array([4.0, 1.5, 0.6])
+L, D, NSEG, N = 1.0, 0.08, 8, 40 if near else 64
+H = 1.0 if near else 1.5
+lo, hi = np.array([0.0, -H, 0.0]), np.array([4.0, H, 0.6])
 box = hi - lo
 periodic = np.array([False, False, True])
 
@@ -64,7 +70,7 @@ def clear(h, placed, gap):
 fixed = [straight((1.4, 0.05, 0.3), (1, 0, 0), L, NSEG),
          straight((1.6, -0.05, 0.3), (1, 0, 0), L, NSEG),
          straight((1.55, -0.30, 0.08), (1, 0.6, 0.05), L, NSEG),
-         straight((0.3, 1.44, 0.3), (1, 0, 0), L, NSEG)]
+         straight((0.3, 0.94 if near else 1.44, 0.3), (1, 0, 0), L, NSEG)]
 placed = [points(h) for h in fixed]
 fibers = list(fixed)
 rng = np.random.default_rng(7)
@@ -99,7 +105,7 @@ cloud = ("material { rho 1; E 1e5; sigmaU 1e9; }\n"
          "friction { model coulomb; coulombCoeffs { mu 0.3; } }\n"
          "wall { model wallPlanes; }\n"
          "breakage { model none; }\n")
-makeCase(case, tuple(lo), tuple(hi), (16, 12, 3),
+makeCase(case, tuple(lo), tuple(hi), (16, 8 if near else 12, 3),
          {"ends": ("patch", ["xmin", "xmax"]),
           "back": ("cyclic; neighbourPatch front", ["zmin"]),
           "front": ("cyclic; neighbourPatch back", ["zmax"]),

@@ -3,7 +3,8 @@
 # patch cut by the decomposition stops at the start with an explicit message
 # (each processor would place the planes from its own faces: docs/parallel.md,
 # stage 3; contacts across processors run: tests/cases/parallelContact), exit
-# status non-zero, before the time loop.
+# status non-zero, before the time loop; so does one whose processors lie
+# within a fiber length of a wall they hold no face of.
 # (Fibers across processors: tests/cases/parallelStraddle runs them on a 3-D
 # mesh; on a 2-D mesh they stop: tests/cases/parallelJefferyOrbit.)
 # A rotational cyclic pair (a 90 degree sector) runs (the chains are unwrapped
@@ -38,6 +39,23 @@ fi
 grep -q "wall patch walls has faces on more than one processor" log.fiberFoam \
     || { cat log.fiberFoam 1>&2; fail "no explicit message for a wall patch across processors"; }
 grep -q "Starting time loop" log.fiberFoam && fail "fiberFoam -parallel started the time loop"
+
+# wallPlanes: a processor without faces of a wall within a fiber length plus
+# the contact cut-off of its cells has no plane of it: a message at the start
+"$PYTHON" "$testDir/../parallelContact/setup.py" near "$testDir/../fiberCases" near \
+    || fail "parallelContact/setup.py near"
+(
+    cd near || exit 1
+    runStep blockMesh
+    runStep fiberSeed
+    runStep decomposePar
+    if mpirun --oversubscribe -np 2 fiberFoam -parallel >log.fiberFoam 2>&1
+    then
+        fail "fiberFoam -parallel ran with a wall plane missing on a processor"
+    fi
+    grep -q "holds no face of wall patch" log.fiberFoam \
+        || { cat log.fiberFoam 1>&2; fail "no explicit message for a wall plane missing on a processor"; }
+) || exit 1
 
 freshCase "$FIBERFOAM_DIR/tutorials/fibersInBox"
 cp "$testDir/sector/blockMeshDict" system/
