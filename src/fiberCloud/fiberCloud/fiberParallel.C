@@ -6,6 +6,9 @@
 #include "fiberParallel.H"
 #include "globalIndex.H"
 #include "processorPolyPatch.H"
+#include "processorCyclicPolyPatch.H"
+#include "wallPolyPatch.H"
+#include "cyclicPolyPatch.H"
 #include "HashSet.H"
 #include "Map.H"
 #include "frozen.H"
@@ -167,6 +170,180 @@ namespace
 }
 
 
+namespace
+{
+    using namespace Foam;
+
+    //- Per wall patch: its name, its box over all processors and whether
+    //  this processor holds faces of it; this processor's mesh box
+    //  (checkWallReach, after the contact law's cut-off is known)
+    struct wallReach
+    {
+        DynamicList<word> names;
+        DynamicList<boundBox> boxes;
+        DynamicList<bool> here;
+        boundBox mesh;
+    };
+
+    //- Per axis: the span of the translational cyclic patches' points
+    //  (-1: none), the same in serial and in any decomposition
+    FixedList<scalar, 3>& periodicSpans()
+    {
+        static FixedList<scalar, 3> spans(-1);
+        return spans;
+    }
+
+    void recordPeriodicSpans(const polyMesh& mesh)
+    {
+        // The extreme coordinates of the points are exact (no sums), so
+        // every processor and the serial run find the same period
+        FixedList<scalar, 3> lo(GREAT);
+        FixedList<scalar, 3> hi(-GREAT);
+        for (const polyPatch& pp : mesh.boundaryMesh())
+        {
+            const auto* cpp = isA<cyclicPolyPatch>(pp);
+            if
+            (
+                !cpp || isA<processorPolyPatch>(pp) || !cpp->parallel()
+             || !cpp->separated() || cpp->separation().empty()
+            )
+            {
+                continue;
+            }
+            const vector& t = cpp->separation()[0];
+            const direction k = findMax(cmptMag(t));
+            if (mag(t) - mag(t[k]) > 1e-9*mag(t))
+            {
+                continue;
+            }
+            for (const point& x : pp.localPoints())
+            {
+                lo[k] = min(lo[k], x[k]);
+                hi[k] = max(hi[k], x[k]);
+            }
+        }
+        for (direction k = 0; k < 3; ++k)
+        {
+            reduce(lo[k], minOp<scalar>());
+            reduce(hi[k], maxOp<scalar>());
+            periodicSpans()[k] = hi[k] > lo[k] ? hi[k] - lo[k] : -1;
+        }
+    }
+
+    wallReach& wallReachData()
+    {
+        static wallReach data;
+        return data;
+    }
+
+    //- Record the wall patches for checkWallReach
+    void recordWalls(const polyMesh& mesh)
+    {
+        wallReach& r = wallReachData();
+        r = wallReach();
+        r.mesh = boundBox(mesh.points(), false);
+        for (const polyPatch& pp : mesh.boundaryMesh())
+        {
+            if (!isA<wallPolyPatch>(pp))
+            {
+                continue;
+            }
+            boundBox b(boundBox::invertedBox);
+            if (pp.size())
+            {
+                b = boundBox(pp.localPoints(), false);
+            }
+            reduce(b.min(), minOp<point>());
+            reduce(b.max(), maxOp<point>());
+            r.names.append(pp.name());
+            r.boxes.append(b);
+            r.here.append(pp.size() > 0);
+        }
+    }
+
+    //- The sub-model name of an entry of the cloud's properties
+    word modelOf(const dictionary& properties, const word& entry)
+    {
+        return properties.isDict(entry)
+          ? properties.subDict(entry).getOrDefault<word>("model", "none")
+          : word("none");
+    }
+
+    //- Contacts across processors (stage 3, fiberHalo.H): stop what is
+    //  not built
+    void checkContacts
+    (
+        const Cloud<fiberSegment>& cloud,
+        const dictionary& properties
+    )
+    {
+        const word& name = cloud.name();
+        const polyMesh& mesh = cloud.pMesh();
+        const word breakage(modelOf(properties, "breakage"));
+        const word wall(modelOf(properties, "wall"));
+        string why;
+        if (breakage != "none")
+        {
+            why = "breakage " + breakage + " (keyword breakage) with"
+                " contacts does not run in parallel yet: the split families'"
+                " end test needs all pieces of a family on one processor";
+        }
+        else if (wall == "wallPatches")
+        {
+            why = "wall contacts with wallPatches (keyword wall) do not run"
+                " in parallel yet: a segment near a wall face of another"
+                " processor would not see it (use wallPlanes for flat walls)";
+        }
+        bool cyclicCut = false;
+        bool wallSplit = false;
+        word wallName;
+        for (const polyPatch& pp : mesh.boundaryMesh())
+        {
+            cyclicCut = cyclicCut || isA<processorCyclicPolyPatch>(pp);
+        }
+        reduce(cyclicCut, orOp<bool>());
+        for (const polyPatch& pp : mesh.boundaryMesh())
+        {
+            // (the same patches, in the same order, on every processor)
+            const label nHolding =
+                returnReduce(label(pp.size() > 0), sumOp<label>());
+            if (isA<wallPolyPatch>(pp) && nHolding > 1 && !wallSplit)
+            {
+                wallSplit = true;
+                wallName = pp.name();
+            }
+        }
+        if (why.empty() && cyclicCut)
+        {
+            why = "a cyclic patch pair is cut by the decomposition"
+                " (processorCyclic): the contacts across it are not searched"
+                " in parallel; decompose such that each cyclic pair lies"
+                " within one processor";
+        }
+        if (wall == "wallPlanes")
+        {
+            recordWalls(mesh);
+        }
+        if (why.empty() && wall == "wallPlanes" && wallSplit)
+        {
+            why = "wall patch " + wallName + " has faces on more than one"
+                " processor: wallPlanes would place its planes from each"
+                " processor's faces only (another point of the plane in"
+                " round-off, or no plane on a processor without faces);"
+                " decompose such that each wall patch lies on one processor,"
+                " or make one patch per flat wall";
+        }
+        if (!why.empty())
+        {
+            FatalIOErrorInFunction(properties)
+                << "Cloud " << name << ": " << why.c_str() << nl
+                << "Run the case serially, or decompose it otherwise"
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
 Foam::label Foam::fiberParallel::start
@@ -178,6 +355,11 @@ Foam::label Foam::fiberParallel::start
     const bool across
 )
 {
+    if (contacts)
+    {
+        // (serial too: the serial and parallel neighbour search's period)
+        recordPeriodicSpans(cloud.pMesh());
+    }
     if (!Pstream::parRun())
     {
         return nextFiberId;
@@ -185,14 +367,7 @@ Foam::label Foam::fiberParallel::start
     const word& name = cloud.name();
     if (contacts)
     {
-        FatalIOErrorInFunction(properties)
-            << "Cloud " << name << ": contacts (keyword contact) do not run"
-            << " in parallel yet: the neighbour search needs the segments of"
-            << " the neighbour processors within cut-off plus skin (halo"
-            << " segments, docs/parallel.md), which are not exchanged in"
-            << " this build." << nl
-            << "Run the case serially, or without contact"
-            << exit(FatalIOError);
+        checkContacts(cloud, properties);
     }
     if (properties.found("crossings"))
     {
@@ -366,6 +541,62 @@ fiberCore::SolveStatus Foam::fiberParallel::stepFiber
 }
 
 
+Foam::scalar Foam::fiberParallel::periodicSpan(const direction k)
+{
+    return periodicSpans()[k];
+}
+
+
+void Foam::fiberParallel::checkWallReach
+(
+    const word& cloudName,
+    const scalar reach
+)
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+    // A processor without faces of a wall patch has no plane of it: its
+    // own segments (proxies up to a fiber length from its cells) must
+    // stay out of the wall's reach
+    const wallReach& r = wallReachData();
+    label bad = -1;
+    forAll(r.names, i)
+    {
+        scalar gap2 = 0;
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            const scalar g = max
+            (
+                r.boxes[i].min()[d] - r.mesh.max()[d],
+                r.mesh.min()[d] - r.boxes[i].max()[d]
+            );
+            gap2 += sqr(max(g, scalar(0)));
+        }
+        if (!r.here[i] && r.boxes[i].valid() && gap2 <= sqr(reach))
+        {
+            bad = i;
+            break;
+        }
+    }
+    if (returnReduce(bad, maxOp<label>()) >= 0)
+    {
+        FatalErrorInFunction
+            << "Cloud " << cloudName << ": wallPlanes with contacts in"
+            << " parallel: processor " << Pstream::myProcNo()
+            << (bad >= 0 ? " holds no face of wall patch " : " or another")
+            << (bad >= 0 ? r.names[bad] : word("processor lacks a wall patch"))
+            << " but its segments may come within the longest fiber plus"
+            << " the contact cut-off (" << reach << " m) of it: it would"
+            << " not see that wall." << nl
+            << "Decompose such that each processor holds faces of every wall"
+            << " within that distance of its cells, or run serially"
+            << exit(FatalError);
+    }
+}
+
+
 void Foam::fiberParallel::reduceCounts(fiberProgressLog::counts& c)
 {
     if (!Pstream::parRun())
@@ -375,6 +606,7 @@ void Foam::fiberParallel::reduceCounts(fiberProgressLog::counts& c)
     reduce(c.nFibers, sumOp<label>());
     reduce(c.nSegments, sumOp<label>());
     reduce(c.nContacts, sumOp<label>());
+    reduce(c.nFiberContacts, sumOp<label>());
     reduce(c.nWallContacts, sumOp<label>());
     reduce(c.nListBuilds, maxOp<label>());
     reduce(c.nBroken, sumOp<label>());

@@ -18,9 +18,11 @@ Description
         would enter the neighbour's cells: checkProcessorFace);
       - a flow sample of a fiber outside its processor's flow mesh
         (stepFiber: beyond a processor face, or outside the domain);
-      - contacts (the neighbour search needs halo segments of the
-        neighbour processors) and crossing planes (the records need the
-        fibers' centres on one processor): at the start.
+      - crossing planes (the records need the fibers' centres on one
+        processor), and with contacts (halo segments, fiberHalo.H):
+        breakage, wallPatches, a wall patch on more than one processor
+        with wallPlanes, a cyclic pair cut by the decomposition: at the
+        start.
     Everything else is made global here: the progress counts (sums and
     maxima over processors), the fiber ids of breakage (globalIndex
     offsets, so ids stay unique), the records written by the master
@@ -105,6 +107,19 @@ fiberCore::SolveStatus stepFiber
 
 //- The progress counts over all processors
 void reduceCounts(fiberProgressLog::counts& c);
+
+//- Contacts with wallPlanes in a parallel run: stop if a processor without
+//  faces of a wall patch has cells within reach (the longest fiber plus
+//  the contact cut-off) of that patch (its planes are built from its own
+//  faces only); the patches were recorded at start
+void checkWallReach(const word& cloudName, const scalar reach);
+
+//- With contacts: the period along axis k from the extreme coordinates of
+//  the translational cyclic patches' points (-1: none), recorded at start
+//  (serial too): the same number in serial and in any decomposition,
+//  where a cyclic's separation vector (from face centres) may differ in
+//  the last digits between the processors' parts of the patch
+scalar periodicSpan(const direction k);
 
 //- The fibers of all processors on the master, in id order (the
 //  records it writes); serial: the local set
